@@ -149,8 +149,8 @@ int run(const HydroFlags& f, const GreshoFlags& gf) {
   std::printf("  %12s %12s %12s %8s\n", "<r>", "<v_phi>", "exact", "count");
   for (int b = 0; b < bins; ++b)
     if (nb[b] > 0)
-      std::printf("  %12.4f %12.5f %12.5f %8d\n", rb[b] / nb[b], vb[b] / nb[b], scenes::GreshoVortex::v_phi(rb[b] / nb[b]),
-                  nb[b]);
+      std::printf("  %12.4f %12.5f %12.5f %8d\n", rb[b] / nb[b], vb[b] / nb[b],
+                  scenes::GreshoVortex::v_phi(rb[b] / nb[b]), nb[b]);
   std::printf("  L1(v_phi) over r < 0.5 (%zu particles): %.5e (initial %.3e)\n", n_window, L1, L1_initial);
   std::printf("  total energy %.10f, initial %.10f, relative error %+.3e\n", c.total_energy(), E0, E_error);
   std::printf("  |sum m v - initial| / sum m |v| = %.3e,  L_z about the centre = %.10f\n", mom, Lz);
@@ -159,7 +159,8 @@ int run(const HydroFlags& f, const GreshoFlags& gf) {
   JsonLine j;
   j.add("program", program).add("n", gf.n).add("N", N).add("t", sim->state().time).add("steps", steps);
   j.add("wall_s", wall).add("L1_vphi", L1).add("L1_vphi_initial", L1_initial);
-  j.add("E_total", c.total_energy()).add("E_error", E_error).add("E_error_abs", std::abs(E_error)).add("momentum", mom).add("L_z", Lz);
+  j.add("E_total", c.total_energy()).add("E_error", E_error).add("E_error_abs", std::abs(E_error));
+  j.add("momentum", mom).add("L_z", Lz);
   j.add("kernel", f.kernel).add("viscosity", f.viscosity).add("ics", gf.ics);
   std::printf("%s\n", j.str().c_str());
   return 0;

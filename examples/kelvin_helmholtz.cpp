@@ -143,7 +143,8 @@ int run(const HydroFlags& f, const KhFlags& kf) {
   j.add("growth_rate_eigenmode", sigma_lin).add("fit_from", fit_from).add("fit_to", fit_to);
   j.add("amplitude_initial", M0).add("amplitude_final", Ms.back()).add("amplitude_linear_final", Ml.back());
   j.add("amplitude_ratio", ratio).add("amplitude_deficit", deficit);
-  j.add("E_total", c.total_energy()).add("E_error", E_error).add("E_error_abs", std::abs(E_error)).add("momentum", mom);
+  j.add("E_total", c.total_energy()).add("E_error", E_error).add("E_error_abs", std::abs(E_error));
+  j.add("momentum", mom);
   j.add("kernel", f.kernel).add("viscosity", f.viscosity);
   std::printf("%s\n", j.str().c_str());
   return 0;

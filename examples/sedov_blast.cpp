@@ -185,7 +185,8 @@ int run(const HydroFlags& f, const SedovFlags& sf) {
   JsonLine j;
   j.add("program", program).add("dim", D).add("n", sf.per_side()).add("N", N).add("t", t).add("steps", steps);
   j.add("wall_s", wall).add("R_shock", R_shock).add("R_exact", R_exact).add("R_error", R_shock / R_exact - 1);
-  j.add("L1_rho", L1).add("rho_max", rho_max).add("E_total", E_total).add("E_error", E_error).add("E_error_abs", std::abs(E_error)).add("momentum", mom);
+  j.add("L1_rho", L1).add("rho_max", rho_max).add("E_total", E_total).add("E_error", E_error);
+  j.add("E_error_abs", std::abs(E_error)).add("momentum", mom);
   j.add("kernel", f.kernel).add("viscosity", f.viscosity).add("ics", sf.ics);
   std::printf("%s\n", j.str().c_str());
   return 0;
@@ -196,10 +197,11 @@ int run_dim(const HydroFlags& f, const SedovFlags& sf) {
   // The asymmetric energy equation (Springel & Hernquist 2002): the symmetric one can cool a cold
   // particle next to a hot one below u = 0 (its neighbour's pressure enters its du/dt), which
   // the cold ambient gas of the blast does within a few steps.
-  return with_choices<Physics{.energy = EnergyForm::asymmetric}>(f, [&]<template <int, class> class K, Physics Ph>(KernelTag<K>, PhysicsTag<Ph>) {
-    using Scene = sph::Scene<D, double, K, IdealGas, Ph, periodic_all<D>(), Octree>;
-    return run<Scene>(f, sf);
-  });
+  return with_choices<Physics{.energy = EnergyForm::asymmetric}>(
+      f, [&]<template <int, class> class K, Physics Ph>(KernelTag<K>, PhysicsTag<Ph>) {
+        using Scene = sph::Scene<D, double, K, IdealGas, Ph, periodic_all<D>(), Octree>;
+        return run<Scene>(f, sf);
+      });
 }
 
 }  // namespace
@@ -212,7 +214,9 @@ int main(int argc, char** argv) {
   add_hydro_flags(app, f, program);
   app.add_option("--dim", sf.dim, "dimension: 2 or 3")->check(CLI::IsMember({2, 3}))->capture_default_str();
   app.add_option("--n", sf.n, "particles per side (default 32 in 3-D, 64 in 2-D)");
-  app.add_option("--ics", sf.ics, "initial positions: cubic (lattice) | hex (close packed) | glass")
+  app.add_option("--ics", sf.ics,
+                 "initial positions: cubic (lattice) | hex (close packed) | glass (relaxed first: ~30 s at 16^3, "
+                 "a few minutes at 32^3)")
       ->check(CLI::IsMember({"cubic", "hex", "glass"}))
       ->capture_default_str();
   app.add_option("--seed", sf.seed, "random seed of the glass")->capture_default_str();

@@ -9,11 +9,19 @@
 //   sod_shock_tube --left 1,0,1000 --right 1,0,0.01 --t-end 0.012        Toro's test 3
 //   sod_shock_tube --dim 3 --particles 20000
 //   sod_shock_tube --snapshots 4 && sod_shock_tube --snapshots 4 --restart output/sod_shock_tube/snapshot_0002.hdf5
+//   sod_shock_tube --target-l1 5e-4                  the fewest particles that reach L1(rho) <= 5e-4
 //
 // --particles N counts the particles in the tube x in [-0.5, 0.5] (equal masses: for Sod's 8:1
 // jump, 8/9 of them on the left); the tube continues periodically through buffers of its end
 // states that keep the far interface out of the window until t-end (scenes/shock_tube.hpp).
 // The defaults are scenes::ShockTubeDefaults, the settings measured most accurate (issue 4).
+//
+// --target-l1 E [--target-norm rho|v|p] picks --particles itself: the smallest multiple of 9
+// that the measured accuracy table (analytic/sod_accuracy_table.hpp, from bench/accuracy_vs_speed)
+// says reaches L1 <= 0.9 E for the method the other flags name (planner.hpp; the 10 % cover the
+// scatter of the measured errors about the planner's interpolation). The table is Sod in
+// 1-D at t = 0.2 for six SPH variants at their charted settings, so the flags must name one of
+// them: kernel and viscosity as charted, --xsph 1, --cfl 0.3, --eta as charted or not given.
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -22,7 +30,9 @@
 
 #include "common/hydro_run.hpp"
 #include "sph/analytic/l1.hpp"
+#include "sph/analytic/planner.hpp"
 #include "sph/analytic/riemann.hpp"
+#include "sph/analytic/sod_accuracy_table.hpp"
 #include "sph/scenes/shock_tube.hpp"
 
 namespace {
@@ -38,7 +48,78 @@ struct TubeFlags {
   long long particles = 1440;
   std::string left_text, right_text;
   Primitive left = scenes::sod_left, right = scenes::sod_right;
+  std::optional<double> target_l1;  ///< --target-l1: the planner chooses `particles`
+  std::string target_norm = "rho";
+  std::optional<analytic::Plan> plan;
 };
+
+// The accuracy table's SPH methods and the flags that reproduce each (bench/accuracy_vs_speed.cpp:
+// ShockTubeDefaults' viscosity and switch constants, XSPH eps = 1, Courant 0.3).
+struct ChartedMethod {
+  const char* method;
+  const char* kernel;
+  const char* viscosity;
+  double conductivity, eta;
+};
+constexpr ChartedMethod charted_methods[] = {
+    {"sph-cubic", "cubic", "switch", 0.0, 1.0},
+    {"sph-cubic-no-switch", "cubic", "monaghan", 0.0, 1.0},
+    {"sph-cubic-conductivity", "cubic", "switch", 1.0, 1.0},
+    {"sph-gaussian", "gaussian", "switch", 0.0, 1.1},
+    {"sph-wendland-c2", "wendland-c2", "switch", 0.0, 1.7},
+    {"sph-wendland-c4", "wendland-c4", "switch", 0.0, 1.7},
+};
+
+constexpr double target_margin = 0.9;
+
+// --target-l1: check that the run is one the table measured, then let the planner choose the
+// particle count. Returns the flag error, if any.
+std::optional<FlagError> plan_particles(HydroFlags& f, TubeFlags& tf, bool eta_given, bool particles_given) {
+  const double target = *tf.target_l1;
+  auto num = [](double v) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%g", v);
+    return std::string(b);
+  };
+  if (!(target > 0) || !std::isfinite(target))
+    return FlagError{"--target-l1", message("must be finite and > 0, got ", target)};
+  if (particles_given) return FlagError{"--target-l1", "chooses --particles itself: give one of the two"};
+  if (!f.restart.empty()) return FlagError{"--target-l1", "cannot be combined with --restart"};
+  auto same = [](const Primitive& a, const Primitive& b) { return a.rho == b.rho && a.v == b.v && a.p == b.p; };
+  if (tf.dim != 1 || !same(tf.left, scenes::sod_left) || !same(tf.right, scenes::sod_right) ||
+      f.gamma != scenes::sod_gamma || *f.t_end != 0.2)
+    return FlagError{"--target-l1", "the accuracy table is Sod's problem in 1-D at t = 0.2 (no --dim, --left, "
+                                    "--right, --gamma or --t-end other than Sod's)"};
+  const ChartedMethod* m = nullptr;
+  for (const auto& c : charted_methods)
+    if (f.kernel == c.kernel && f.viscosity == c.viscosity && f.conductivity == c.conductivity) m = &c;
+  std::string known;
+  for (const auto& c : charted_methods)
+    known += message(known.empty() ? "" : "; ", "--kernel ", c.kernel, " --viscosity ", c.viscosity,
+                     c.conductivity > 0 ? " --conductivity" : "");
+  if (!m || f.xsph != 1.0 || f.cfl != 0.3)
+    return FlagError{"--target-l1", message("the accuracy table has no data for --kernel ", f.kernel, " --viscosity ",
+                                            f.viscosity, " --conductivity ", num(f.conductivity), " --xsph ",
+                                            num(f.xsph), " --cfl ", num(f.cfl), "; it has (with --xsph 1 --cfl 0.3): ",
+                                            known)};
+  if (eta_given && f.eta && *f.eta != m->eta)
+    return FlagError{"--target-l1", message(m->method, " was measured at --eta ", num(m->eta), ", not ", num(*f.eta),
+                                            ": leave --eta out")};
+  f.eta = m->eta;
+  const auto norm = tf.target_norm == "v" ? analytic::ErrorNorm::v
+                    : tf.target_norm == "p" ? analytic::ErrorNorm::p
+                                            : analytic::ErrorNorm::rho;
+  try {
+    // Aim 10 % below the target: the measured errors scatter by up to 5 % about the planner's
+    // log-log interpolation between the table's resolutions (sph-cubic: L1(rho) N = 0.778 ... 0.803
+    // at the measured points, 0.815 at N = 792 between them; L1(p) at N = 1971 4.6 % above it).
+    tf.plan = analytic::plan_for(m->method, target_margin * target, analytic::sod_accuracy_table(), norm, 9);
+  } catch (const InputError& e) {
+    return FlagError{"--target-l1", message(num(target), " (planned with a 10 % margin) is out of reach: ", e.what())};
+  }
+  tf.particles = static_cast<long long>(tf.plan->n);
+  return std::nullopt;
+}
 
 template <int D>
 constexpr std::array<bool, D> periodic_all() {
@@ -107,6 +188,11 @@ int run(const HydroFlags& f, const TubeFlags& tf, Parameters<Scene> prm) {
   }
   std::printf("Riemann problem (rho, v, p): left (%g, %g, %g) | right (%g, %g, %g), gamma = %g, t-end = %g\n",
               tf.left.rho, tf.left.v, tf.left.p, tf.right.rho, tf.right.v, tf.right.p, f.gamma, t_end);
+  if (tf.plan)
+    std::printf("planner: %s reaches L1_%s <= %g with %zu particles (predicted L1 %.3g%s; accuracy table of "
+                "bench/accuracy_vs_speed)\n",
+                tf.plan->method.c_str(), tf.target_norm.c_str(), *tf.target_l1, tf.plan->n, tf.plan->predicted_l1,
+                tf.plan->extrapolated ? ", extrapolated beyond the finest measurement" : "");
   std::printf("tube: %zu particles in [-0.5, 0.5], %zu with the end buffers\n", tube.n_tube, sim->particles().size());
   print_scene<Scene>(program.c_str(), f, sim->particles().size());
   if (restarted)
@@ -128,6 +214,11 @@ int run(const HydroFlags& f, const TubeFlags& tf, Parameters<Scene> prm) {
   std::printf("\nL1 error against the exact Riemann solution over -0.4 <= x <= 0.4 (%zu particles), t = %g\n", e.n, t);
   std::printf("  %-10s %12s\n  %-10s %12.4e\n  %-10s %12.4e\n  %-10s %12.4e\n", "quantity", "L1", "density", e.rho,
               "velocity", e.v, "pressure", e.p);
+  if (tf.plan) {
+    const double got = tf.target_norm == "v" ? e.v : tf.target_norm == "p" ? e.p : e.rho;
+    std::printf("  target L1_%s <= %g: %s (%.4e)\n", tf.target_norm.c_str(), *tf.target_l1,
+                got <= *tf.target_l1 ? "met" : "MISSED", got);
+  }
   std::printf("  %lld steps, %.2f s\n", static_cast<long long>(sim->state().step), wall);
   for (const auto& s : files) std::printf("  snapshot: %s\n", s.c_str());
   std::printf("  exact profile: %s\n", csv.string().c_str());
@@ -138,6 +229,10 @@ int run(const HydroFlags& f, const TubeFlags& tf, Parameters<Scene> prm) {
   j.add("t", t).add("steps", static_cast<long long>(sim->state().step)).add("wall_s", wall);
   j.add("kernel", f.kernel).add("eta", f.eta_value()).add("viscosity", f.viscosity);
   j.add("conductivity", f.conductivity).add("xsph", f.xsph);
+  if (tf.plan) {
+    j.add("target_l1", *tf.target_l1).add("target_norm", tf.target_norm).add("method", tf.plan->method);
+    j.add("predicted_l1", tf.plan->predicted_l1).add("extrapolated", tf.plan->extrapolated ? 1 : 0);
+  }
   if (!files.empty()) j.add("snapshot", files.back());
   std::printf("%s\n", j.str().c_str());
   return 0;
@@ -165,7 +260,6 @@ int main(int argc, char** argv) {
   // The flags' defaults are the tuned settings of scenes::ShockTubeDefaults.
   const std::string def_kernel = Def::Scene::Kernel::name;
   f.kernel = def_kernel == "cubic-spline" ? "cubic" : def_kernel;
-  f.eta = Def::eta;
   f.viscosity = !Def::physics.viscosity ? "off" : Def::physics.viscosity_switch == ViscositySwitch::none ? "monaghan" : "switch";
   f.conductivity = Def::physics.conductivity ? double(Def::parameters(scenes::sod_gamma).force.conductivity.alpha_u) : 0.0;
   f.xsph = Def::physics.xsph ? Def::xsph_epsilon : 0.0;
@@ -173,10 +267,19 @@ int main(int argc, char** argv) {
   f.t_end = 0.2;
   TubeFlags tf;
   add_hydro_flags(app, f, program);
+  app.get_option("--eta")->description(
+      "h = eta (m/rho)^(1/D) (default: 1.0 cubic, 1.1 gaussian, 1.7 wendland-c2 and wendland-c4)");
+  app.get_option("--viscosity")
+      ->description("artificial viscosity: off | monaghan (alpha = 1, beta = 2) | switch (Morris & Monaghan 1997)");
   app.add_option("--dim", tf.dim, "dimension: 1 or 3")->check(CLI::IsMember({1, 3}))->capture_default_str();
   app.add_option("--particles", tf.particles, "particles in the tube x in [-0.5, 0.5]")->capture_default_str();
   app.add_option("--left", tf.left_text, "left state RHO,V,P (default Sod: 1,0,1)");
   app.add_option("--right", tf.right_text, "right state RHO,V,P (default Sod: 0.125,0,0.1)");
+  app.add_option("--target-l1", tf.target_l1,
+                 "choose --particles: the fewest that reach this L1 error on Sod at t = 0.2 (accuracy table)");
+  app.add_option("--target-norm", tf.target_norm, "the error --target-l1 bounds: rho | v | p")
+      ->check(CLI::IsMember({"rho", "v", "p"}))
+      ->capture_default_str();
   int code = 0;
   if (!parse(app, argc, argv, &code)) return code;
   if (tf.particles < 18 || tf.particles > 100000000)
@@ -188,7 +291,17 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "%s: error: %s\n", program.c_str(), e.what());
     return bad_input;
   }
+  // Without --eta, each kernel runs at the eta charted for it (where its 1-D lattice density
+  // bias is small; bench/accuracy_vs_speed.cpp): M4 1.0 (ShockTubeDefaults), Gaussian 1.1,
+  // Wendland C2 and C4 1.7.
+  if (!f.eta) {
+    for (const auto& c : charted_methods)
+      if (f.kernel == c.kernel) f.eta = c.eta;
+  }
   if (auto e = check_hydro_flags(f)) return flag_error(program, *e);
+  if (tf.target_l1)
+    if (auto e = plan_particles(f, tf, app.count("--eta") > 0, app.count("--particles") > 0))
+      return flag_error(program, *e);
   set_threads(f);
   try {
     return tf.dim == 1 ? run_dim<1>(f, tf) : run_dim<3>(f, tf);

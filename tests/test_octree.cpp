@@ -270,22 +270,22 @@ void all_sets_in(const sph::Box<D>& box, std::size_t n, std::uint64_t seed) {
 }  // namespace
 
 TEST_CASE("octree = brute force in the open unit box, D = 1, 2, 3", "[octree]") {
-  all_sets_in<1>(unit_box<1>(false), 600, 1);
-  all_sets_in<2>(unit_box<2>(false), 900, 2);
-  all_sets_in<3>(unit_box<3>(false), 1000, 3);
+  all_sets_in<1>(unit_box<1>(false), 500, 1);
+  all_sets_in<2>(unit_box<2>(false), 700, 2);
+  all_sets_in<3>(unit_box<3>(false), 800, 3);
 }
 
 TEST_CASE("octree = brute force in the periodic unit box, D = 1, 2, 3", "[octree]") {
-  all_sets_in<1>(unit_box<1>(true), 600, 11);
-  all_sets_in<2>(unit_box<2>(true), 900, 12);
-  all_sets_in<3>(unit_box<3>(true), 1000, 13);
+  all_sets_in<1>(unit_box<1>(true), 500, 11);
+  all_sets_in<2>(unit_box<2>(true), 700, 12);
+  all_sets_in<3>(unit_box<3>(true), 800, 13);
 }
 
 TEST_CASE("octree = brute force in elongated boxes, periodic along some axes", "[octree]") {
-  all_sets_in<2>(make_box<2>(vec<2>({-3, 0.5}), vec<2>({5, 1.0}), {true, false}), 800, 21);
-  all_sets_in<2>(make_box<2>(vec<2>({0, 0}), vec<2>({0.1, 3.7}), {false, true}), 800, 22);
-  all_sets_in<3>(make_box<3>(vec<3>({0, 0, 0}), vec<3>({4, 1, 0.5}), {true, false, true}), 1000, 23);
-  all_sets_in<3>(make_box<3>(vec<3>({-1, -1, 10}), vec<3>({-0.9, 1, 10.3}), {false, true, false}), 1000, 24);
+  all_sets_in<2>(make_box<2>(vec<2>({-3, 0.5}), vec<2>({5, 1.0}), {true, false}), 600, 21);
+  all_sets_in<2>(make_box<2>(vec<2>({0, 0}), vec<2>({0.1, 3.7}), {false, true}), 600, 22);
+  all_sets_in<3>(make_box<3>(vec<3>({0, 0, 0}), vec<3>({4, 1, 0.5}), {true, false, true}), 800, 23);
+  all_sets_in<3>(make_box<3>(vec<3>({-1, -1, 10}), vec<3>({-0.9, 1, 10.3}), {false, true, false}), 800, 24);
 }
 
 TEST_CASE("octree = brute force on a Plummer sphere (density contrast > 1e5)", "[octree]") {

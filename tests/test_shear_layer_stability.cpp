@@ -124,7 +124,8 @@ TEST_CASE("shear flow evolution: a seed in uniform flow only advects, |M| = A fo
     // exact but for RK4's amplitude error, ~(k U dt)^6 / 144 per step: ~1e-9 here
     REQUIRE(std::abs(v) == Approx(0.01).epsilon(1e-8));
     // the phase turns by -k U t
-    REQUIRE(std::arg(v / C(0, -0.01)) == Approx(std::remainder(-4 * std::numbers::pi * 0.7, 2 * std::numbers::pi)).margin(1e-9));
+    const double phase = std::remainder(-4 * std::numbers::pi * 0.7, 2 * std::numbers::pi);
+    REQUIRE(std::arg(v / C(0, -0.01)) == Approx(phase).margin(1e-9));
   }
 }
 

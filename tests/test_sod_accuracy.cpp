@@ -63,7 +63,7 @@ TEST_CASE("shock tube 1-D has equal masses and the 8:1 split with exact end stat
   // the window edge is at least (fastest signal) * 0.2 + margin from the second interface, both ways
   const double s = std::max(scenes::fastest_signal(scenes::sod_left, scenes::sod_right, 1.4),
                             scenes::fastest_signal(scenes::sod_right, scenes::sod_left, 1.4));
-  CHECK(s == Approx(1.7522).epsilon(1e-3));  // Sod's shock speed (Toro 2009, section 4.3.3)
+  CHECK(s == Approx(1.7522).epsilon(1e-3));  // Sod's shock speed (Toro 2009, chapter 4)
   CHECK(0.1 + st.buffer_left >= s * 0.2 + 0.05 - 1e-12);
   CHECK(0.1 + st.buffer_right >= s * 0.2 + 0.05 - 1e-12);
   CHECK(st.box.periodic[0]);

@@ -22,10 +22,6 @@
 // 1.45 for Wendland C2 and 1.8 for Wendland C4 (about 100 and 200 neighbours inside the support
 // in 3-D, where Dehnen & Aly 2012, MNRAS 425, 1068 run these kernels free of pairing).
 #include <CLI/CLI.hpp>
-// physics/velocity_gradients.hpp calls Vec::cross (3-D curl) but includes only Eigen/Core, where
-// cross() is declared but not defined: without Eigen/Geometry in the translation unit a 3-D
-// scene with a viscosity switch fails to link.
-#include <Eigen/Geometry>
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -87,6 +83,8 @@ struct HydroFlags {
 };
 
 /// Register the common flags (the example sets its own defaults in `f` before calling).
+/// The conductivity is read as text (--conductivity, --conductivity 0.5, --conductivity true) and
+/// converted by check_hydro_flags.
 inline void add_hydro_flags(CLI::App& app, HydroFlags& f, const std::string& program) {
   if (f.out.empty()) f.out = "output/" + program;
   app.add_option("--kernel", f.kernel, "smoothing kernel: gaussian | cubic | wendland-c2 | wendland-c4")

@@ -50,7 +50,8 @@ class MassCoordinate {
     if (cells < 1) throw InputError(message("mass coordinate: resolution = ", cells, " (must be >= 1)"));
     dy_ = (hi - lo) / cells;
     mu_.assign(std::size_t(cells) + 1, 0.0);
-    for (int c = 0; c < cells; ++c) mu_[std::size_t(c) + 1] = mu_[std::size_t(c)] + integral(lo + c * dy_, lo + (c + 1) * dy_);
+    for (int c = 0; c < cells; ++c)
+      mu_[std::size_t(c) + 1] = mu_[std::size_t(c)] + integral(lo + c * dy_, lo + (c + 1) * dy_);
   }
   double total() const { return mu_.back(); }
   double rho(double y) const { return rho_(y); }

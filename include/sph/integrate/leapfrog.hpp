@@ -1,5 +1,5 @@
 #pragma once
-// Leapfrog kick-drift-kick (lecture notes; e.g. Price et al. 2018, PASA 35, e031, section 2.3.1):
+// Leapfrog kick-drift-kick (lecture notes; as in Phantom, Price et al. 2018, PASA 35, e031):
 //   v^{n+1/2} = v^n + dt/2 a^n                      (kick; likewise u, alpha, and rho by continuity)
 //   r^{n+1}   = r^n + dt (v^{n+1/2} + dv_xsph^n)     (drift; dv_xsph = 0 without XSPH)
 //   v*        = v^{n+1/2} + dt/2 a^n                 (prediction for the velocity-dependent terms)

@@ -1,6 +1,6 @@
 #pragma once
-// The global time step (Monaghan 1992, ARA&A 30, 543, section 10; Monaghan 1997, J. Comput.
-// Phys. 136, 298, section 3; lecture notes):
+// The global time step (Monaghan 1992, ARA&A 30, 543; Monaghan 1997, J. Comput.
+// Phys. 136, 298; lecture notes):
 //   dt = min_i min( C_cour h_i / v_sig,i ,  C_force sqrt(h_i / |a_i|) ),
 //   v_sig,i = max_j (c_i + c_j - beta min(0, v_ij . r_ij/|r_ij|))   (from the force loop),
 // then limited in growth, dt <= growth * dt_previous, and capped at dt_max. The particle that set
@@ -25,8 +25,8 @@ struct TimestepParams {
   /// Velocity-dependent forces (viscosity, pressure work) are evaluated with the predicted
   /// velocity v* = v^{n+1/2} + dt/2 a^n. If the final kick moves some v_i by more than
   /// velocity_tolerance * v_sig,i from v*, the forces are evaluated again with the corrected
-  /// velocities, up to max_corrections times (as Phantom does: Price et al. 2018, PASA 35, e031,
-  /// section 2.3.1). 0 switches the check off.
+  /// velocities, up to max_corrections times (as Phantom does: Price et al. 2018, PASA 35, e031).
+  /// 0 switches the check off.
   S velocity_tolerance = S(0);
   int max_corrections = 3;
   S dt_max = std::numeric_limits<S>::infinity();

@@ -1,6 +1,5 @@
 #pragma once
-// Artificial conductivity for contact discontinuities (Price 2008, J. Comput. Phys. 227, 10040,
-// section 4):
+// Artificial conductivity for contact discontinuities (Price 2008, J. Comput. Phys. 227, 10040):
 //   D u_i/Dt += sum_j m_j alpha_u v_sig,ij^u (u_i - u_j) / rhobar_ij  dWbar/dr_ij,
 //   v_sig,ij^u = sqrt(|p_i - p_j| / rhobar_ij),
 // dWbar/dr = (dW/dr(h_i) + dW/dr(h_j))/2 <= 0, so heat flows from hot to cold; the term is

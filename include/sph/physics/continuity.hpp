@@ -1,5 +1,5 @@
 #pragma once
-// Density by the continuity equation (lecture notes; Monaghan 1992, ARA&A 30, 543, section 2):
+// Density by the continuity equation (lecture notes; Monaghan 1992, ARA&A 30, 543):
 //   D rho_i/Dt = sum_j m_j v_ij . grad_i W_ij(h_i)
 // A scene option (Physics::density = DensityMethod::continuity): rho is then evolved like u by
 // the integrator, h follows from it directly as h_i = eta (m_i/rho_i)^(1/D) (no iteration), and

@@ -1,8 +1,8 @@
 #pragma once
-// Density by summation (lecture notes; Monaghan 1992, ARA&A 30, 543, section 2):
+// Density by summation (lecture notes; Monaghan 1992, ARA&A 30, 543):
 //   rho_i = sum_j m_j W(|r_ij|, h_i)
 // (the gather form: each particle uses its own h_i; j = i included), and the sums the grad-h
-// terms need (Price 2012, J. Comput. Phys. 231, 759, section 3.1):
+// terms need (Price 2012, J. Comput. Phys. 231, 759):
 //   drho_i/dh_i = sum_j m_j dW(|r_ij|, h_i)/dh
 //   Omega_i     = 1 - (dh_i/drho_i) drho_i/dh_i = 1 + h_i / (D rho_i) sum_j m_j dW_ij(h_i)/dh,
 // using dh/drho = -h/(D rho) for h = eta (m/rho)^(1/D).
@@ -23,7 +23,7 @@ struct DensitySum {
   S drho_dh = 0;
 };
 
-/// Omega_i = 1 + h_i/(D rho_i) drho_i/dh_i (Price 2012, section 3.1).
+/// Omega_i = 1 + h_i/(D rho_i) drho_i/dh_i (Price 2012).
 template <int D, class S>
 S grad_h_omega(S h, S rho, S drho_dh) {
   return S(1) + h / (S(D) * rho) * drho_dh;

@@ -3,12 +3,12 @@
 // momentum.hpp (pairs (i,j) and (j,i) cancel in d/dt sum_i m_i (v_i^2/2 + u_i)):
 //
 //  symmetric (the lecture notes, "the 1/2 comes from symmetrisation"; Monaghan 1992, ARA&A
-//  30, 543, section 3), with the grad-h factors:
+//  30, 543), with the grad-h factors:
 //    D u_i/Dt = 1/2 sum_j m_j [P_i grad_i W_ij(h_i) + P_j grad_i W_ij(h_j)] . v_ij
 //  which is exactly 1/2 sum_j m_j (p_j/rho_j^2 + p_i/rho_i^2) v_ij . grad_i W_ij for equal h;
 //
-//  asymmetric (Springel & Hernquist 2002, MNRAS 333, 649, section 2; Price 2012, J. Comput.
-//  Phys. 231, 759, section 3.2):
+//  asymmetric (Springel & Hernquist 2002, MNRAS 333, 649; Price 2012, J. Comput.
+//  Phys. 231, 759):
 //    D u_i/Dt = P_i sum_j m_j v_ij . grad_i W_ij(h_i)
 //  which is the first law du = (p/rho^2) drho along the summation density: it keeps the entropy of
 //  every particle constant away from shocks.

@@ -1,7 +1,7 @@
 #pragma once
 // Equations of state: pressure and sound speed from density and specific internal energy.
 //   Ideal gas:   p = (gamma - 1) rho u,   c^2 = gamma p / rho          (lecture notes; Monaghan 1992,
-//                                                                     ARA&A 30, 543, section 2)
+//                                                                     ARA&A 30, 543)
 //   Isothermal:  p = c0^2 rho,            c = c0  (gamma = 1, no energy equation)
 // An EOS type says at compile time whether the scene evolves u (`needs_energy`); its constants
 // (gamma, c0) are runtime values of the EOS object.

@@ -16,16 +16,16 @@
 
 #include "sph/core/fields.hpp"
 #include "sph/core/types.hpp"
-#include "sph/physics/parallel.hpp"
 #include "sph/kernels/kernel.hpp"
-#include "sph/tree/neighbour_query.hpp"
 #include "sph/physics/conductivity.hpp"
 #include "sph/physics/energy.hpp"
 #include "sph/physics/momentum.hpp"
 #include "sph/physics/options.hpp"
+#include "sph/physics/parallel.hpp"
 #include "sph/physics/switches.hpp"
 #include "sph/physics/viscosity.hpp"
 #include "sph/physics/xsph.hpp"
+#include "sph/tree/neighbour_query.hpp"
 
 namespace sph {
 

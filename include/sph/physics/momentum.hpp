@@ -1,7 +1,7 @@
 #pragma once
-// Momentum equation, symmetrised (lecture notes; Monaghan 1992, ARA&A 30, 543, section 3), with
+// Momentum equation, symmetrised (lecture notes; Monaghan 1992, ARA&A 30, 543), with
 // the grad-h correction for adaptive smoothing lengths (Springel & Hernquist 2002, MNRAS 333,
-// 649, section 2; Price 2012, J. Comput. Phys. 231, 759, section 3.2):
+// 649; Price 2012, J. Comput. Phys. 231, 759):
 //   D v_i/Dt = - sum_j m_j [ p_i/(Omega_i rho_i^2) grad_i W_ij(h_i) + p_j/(Omega_j rho_j^2) grad_i W_ij(h_j) ]
 // For fixed, equal h (Omega = 1) this is exactly the notes' form
 //   D v_i/Dt = - sum_j m_j (p_j/rho_j^2 + p_i/rho_i^2) grad_i W_ij.

@@ -1,6 +1,6 @@
 #pragma once
 // Adaptive smoothing lengths solved together with the density (Price 2012, J. Comput. Phys.
-// 231, 759, section 3.1; Springel & Hernquist 2002, MNRAS 333, 649, section 2):
+// 231, 759; Springel & Hernquist 2002, MNRAS 333, 649):
 //   h_i = eta (m_i / rho_i)^(1/D),   rho_i = sum_j m_j W(|r_ij|, h_i),
 // i.e. the root of f(h) = rho(h) - rho_h(h) with rho_h(h) = m_i (eta/h)^D and
 //   f'(h) = drho/dh + D rho_h(h) / h.
@@ -10,14 +10,16 @@
 //   |eta (m_i/rho(h))^(1/D) - h| <= tolerance * h,
 // and rho_i, Omega_i are then the sums at that very h (density.hpp), so h and rho agree exactly.
 //
-// Neighbours are gathered once per particle into a small per-thread cache of radius
-// margin * support * h (no full neighbour lists are stored); the cache is refilled only when
-// the iteration grows h past it. After convergence the caller's `then(i, cache, h_i)` sees the
-// cached neighbours (used for velocity gradients and the continuity rate).
+// Neighbours are gathered once per particle, by the finder's grouped walk, into a small
+// per-thread cache of radius margin * support * h (no full neighbour lists are stored); the
+// iterations then run over the cache, which is refilled by a walk of the particle's own only when
+// h grows past it. After convergence the caller's `then(i, cache, h_i)` sees the cached
+// neighbours (used for velocity gradients and the continuity rate).
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 #ifdef _OPENMP

@@ -10,7 +10,7 @@
 //   D alpha_i/Dt = -(alpha_i - alpha_min)/tau_i + (alpha_max - alpha_i) max(-div v_i, 0),
 //   tau_i = h_i / (sigma c_i)
 //
-// Cullen & Dehnen (2010, MNRAS 408, 669, section 3): a local target from the rate of change of
+// Cullen & Dehnen (2010, MNRAS 408, 669): a local target from the rate of change of
 // the divergence, detecting shocks before they arrive,
 //   A_i = xi_i max(-D(div v_i)/Dt, 0),   xi_i = (div v_i)^2 / ((div v_i)^2 + |curl v_i|^2),
 //   alpha_loc,i = alpha_max H_i^2 A_i / (c_i^2 + H_i^2 A_i),   H_i = support * h_i,

@@ -1,7 +1,7 @@
 #pragma once
 // Velocity divergence and curl at particle i, the difference form of the SPH derivative with the
-// grad-h factor (Monaghan 1992, ARA&A 30, 543, section 2.2; Price 2012, J. Comput. Phys. 231,
-// 759, section 3):
+// grad-h factor (Monaghan 1992, ARA&A 30, 543; Price 2012, J. Comput. Phys. 231,
+// 759):
 //   (div v)_i  = -1/(Omega_i rho_i) sum_j m_j v_ij . grad_i W_ij(h_i)
 //   (curl v)_i = -1/(Omega_i rho_i) sum_j m_j v_ij x grad_i W_ij(h_i)
 // The switches (switches.hpp) use div v and |curl v|; curl is zero in 1-D.

@@ -1,5 +1,5 @@
 #pragma once
-// Artificial viscosity (Monaghan 1992, ARA&A 30, 543, section 4; alpha = 1, beta = 2,
+// Artificial viscosity (Monaghan 1992, ARA&A 30, 543; alpha = 1, beta = 2,
 // eta^2 = 0.01 h^2):
 //   Pi_ij = (-alpha_ij cbar_ij mu_ij + beta mu_ij^2) / rhobar_ij   if v_ij . r_ij < 0, else 0,
 //   mu_ij = hbar_ij v_ij . r_ij / (r_ij^2 + eta^2 hbar_ij^2),
@@ -11,7 +11,7 @@
 // evolves per-particle alpha, times the mean Balsara factor for that switch.
 //
 // Signal velocity of the pair for the time step (Monaghan 1997, J. Comput. Phys. 136, 298,
-// section 3, with the viscosity's beta):  v_sig,ij = c_i + c_j - beta min(0, v_ij . r_ij/|r_ij|).
+// with the viscosity's beta):  v_sig,ij = c_i + c_j - beta min(0, v_ij . r_ij/|r_ij|).
 #include <algorithm>
 #include <cmath>
 

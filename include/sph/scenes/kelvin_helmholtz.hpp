@@ -96,8 +96,12 @@ struct KelvinHelmholtzSetup {
     ShearLayer s;
     const double qr = 0.5 * (rho1 - rho2), qu = 0.5 * (U1 - U2), l = L;
     const double r1 = rho1, r2 = rho2, u1 = U1, u2 = U2;
-    s.rho = [=](double y) { return y < 0.25 ? r1 - qr * std::exp((y - 0.25) / l) : r2 + qr * std::exp((0.25 - y) / l); };
-    s.U = [=](double y) { return y < 0.25 ? u1 - qu * std::exp((y - 0.25) / l) : u2 + qu * std::exp((0.25 - y) / l); };
+    s.rho = [=](double y) {
+      return y < 0.25 ? r1 - qr * std::exp((y - 0.25) / l) : r2 + qr * std::exp((0.25 - y) / l);
+    };
+    s.U = [=](double y) {
+      return y < 0.25 ? u1 - qu * std::exp((y - 0.25) / l) : u2 + qu * std::exp((0.25 - y) / l);
+    };
     s.dU = [=](double y) { return -qu / l * std::exp(-std::abs(y - 0.25) / l); };
     s.P0 = P0;
     s.gamma = gamma;

@@ -176,7 +176,8 @@ class ShearFlowEvolution {
       U_[q] = U(y_[q]);
       dU_[q] = dU(y_[q]);
       if (!(rho_[q] > 0) || !std::isfinite(U_[q]) || !std::isfinite(dU_[q]))
-        throw InputError(message("ShearFlowEvolution: base state at y = ", y_[q], ": rho = ", rho_[q], ", U = ", U_[q]));
+        throw InputError(
+            message("ShearFlowEvolution: base state at y = ", y_[q], ": rho = ", rho_[q], ", U = ", U_[q]));
       speed = std::max(speed, std::sqrt(gP_ / rho_[q]) + std::abs(U_[q]));
     }
     dt_max_ = courant * dy_ / speed;
@@ -227,7 +228,8 @@ class ShearFlowEvolution {
   void rk4(double dt) {
     const std::size_t n = y_.size();
     auto& [k1u, k1v, k1p, k2u, k2v, k2p, k3u, k3v, k3p, k4u, k4v, k4p, tu, tv, tp] = work_;
-    for (auto* w : {&k1u, &k1v, &k1p, &k2u, &k2v, &k2p, &k3u, &k3v, &k3p, &k4u, &k4v, &k4p, &tu, &tv, &tp}) w->resize(n);
+    for (auto* w : {&k1u, &k1v, &k1p, &k2u, &k2v, &k2p, &k3u, &k3v, &k3p, &k4u, &k4v, &k4p, &tu, &tv, &tp})
+      w->resize(n);
     auto stage = [&](double a, const std::vector<C>& ku, const std::vector<C>& kv, const std::vector<C>& kp) {
       for (std::size_t q = 0; q < n; ++q) {
         tu[q] = u_[q] + a * ku[q];

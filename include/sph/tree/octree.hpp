@@ -221,7 +221,8 @@ class Octree {
   void for_each_neighbour(Index i, S radius, F&& f) const {
     check_index(i, "for_each_neighbour");
     check_reach(radius, "for_each_neighbour", "radius");
-    visit_one(i, radius, [radius](const Node&) { return radius; }, [radius](Index, S) { return radius; }, f);
+    const auto same = [radius](auto) { return radius; };
+    visit_one(i, radius, same, same, f);
   }
   /// f(j, r_ij, r^2) for every j and periodic image with |r_ij| < support max(h_i, h_j).
   template <class F>
@@ -233,7 +234,7 @@ class Octree {
     visit_one(
         i, std::max(ri, support * S(root_hmax())),
         [ri, support](const Node& nd) { return std::max(ri, support * S(nd.hmax)); },
-        [this, support, hi = h_[i]](Index j, S) { return support * std::max(hi, h_[j]); }, f);
+        [this, support, hi = h_[i]](std::uint32_t j) { return support * std::max(hi, h_[j]); }, f);
   }
 
   /// f(i, j, r_ij, r^2) for every particle i and its neighbours under query q, in parallel
@@ -561,7 +562,8 @@ class Octree {
   }
 
   // One particle's neighbours: a walk with the point x_i as query box, testing leaf particles
-  // directly (no buffers, so concurrent calls are safe).
+  // directly (no buffers, so concurrent calls are safe). Skipping chunks by their boxes here
+  // measured slower: the scalar box tests cost more than the particle tests they save.
   template <class Reach, class Radius, class F>
   void visit_one(Index i, S rmax, Reach&& reach, Radius&& radius_of, F& f) const {
     Vec<D, S> xi;
@@ -571,7 +573,7 @@ class Octree {
         Vec<D, S> rij;
         for (int d = 0; d < D; ++d) rij[d] = (xi[d] - x_[d][j]) + s[d];
         const S r2 = rij.squaredNorm();
-        const S rad = radius_of(j, r2);
+        const S rad = radius_of(j);
         if (r2 < rad * rad) f(Index(j), std::as_const(rij), r2);
       }
     });
