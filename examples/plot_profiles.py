@@ -1,13 +1,15 @@
 #!/usr/bin/env python3
 """Draw a snapshot's density, velocity and pressure profiles against the exact solution.
 
-    plot_profiles.py SNAPSHOT.hdf5 [--exact EXACT.csv] [--out PROFILE.png] [--title TEXT]
+    plot_profiles.py SNAPSHOT.hdf5 [--exact EXACT.csv] [--out PROFILE.png] [--title TEXT] [--window LO,HI]
 
 SNAPSHOT is an HDF5 file in the layout of shared/SNAPSHOT.md (PartType0/Coordinates, Velocities,
 Densities, Pressures). EXACT is a CSV written by the example programs next to their snapshots:
 its first column is either `x` (a 1-D profile along x: shock tubes) or `r` (a radial profile
 about the box centre: Sedov), then rho, v, p. Without --exact, the script looks for exact.csv in
-the snapshot's directory. Needs numpy, h5py and matplotlib.
+the snapshot's directory. --window LO,HI shades what lies outside the interval the errors are
+measured on (the shock-tube examples measure L1 over -0.4 <= x <= 0.4; beyond it their periodic
+tube shows its second interface). Needs numpy, h5py and matplotlib.
 """
 import argparse
 import csv
@@ -19,6 +21,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib.patches import Patch  # noqa: E402
 import numpy as np  # noqa: E402
 
 
@@ -36,7 +39,16 @@ def main():
     ap.add_argument("--exact")
     ap.add_argument("--out")
     ap.add_argument("--title", default="")
+    ap.add_argument("--window", help="LO,HI: the interval the L1 errors are measured on (the rest is shaded)")
     args = ap.parse_args()
+    window = None
+    if args.window:
+        try:
+            window = tuple(float(w) for w in args.window.split(","))
+            if len(window) != 2 or not window[0] < window[1]:
+                raise ValueError
+        except ValueError:
+            sys.exit(f"plot_profiles.py: --window: '{args.window}' is not LO,HI with LO < HI")
 
     exact_path = args.exact or os.path.join(os.path.dirname(os.path.abspath(args.snapshot)), "exact.csv")
     out = args.out or os.path.splitext(args.snapshot)[0] + ".png"
@@ -71,9 +83,18 @@ def main():
         if exact is not None:
             ax.plot(exact[:, 0], exact[:, col], "-", lw=1.2, color="k", label="exact")
             ax.set_xlim(exact[0, 0], exact[-1, 0])  # the region the exact solution describes
+        if window is not None:
+            lo, hi = ax.get_xlim()
+            for a, b in ((lo, window[0]), (window[1], hi)):
+                if b > a:
+                    ax.axvspan(a, b, color="0.88", zorder=0, lw=0)
         ax.set_xlabel(xlabel)
         ax.set_title(name)
-    axes[0].legend(loc="best", fontsize=8)
+    handles, labels = axes[0].get_legend_handles_labels()
+    if window is not None:
+        handles.append(Patch(color="0.88"))
+        labels.append("outside the L1 window")
+    axes[0].legend(handles, labels, loc="best", fontsize=8)
     fig.suptitle(f"{args.title}  t = {t:.4g}".strip())
     fig.tight_layout()
     fig.savefig(out, dpi=110)
