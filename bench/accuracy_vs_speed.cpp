@@ -11,8 +11,9 @@
 //                                          DIR/accuracy_vs_speed.png (plot_accuracy_vs_speed.py)
 //   accuracy_vs_speed --out DIR --quick    3 resolutions of one method per family (CI, < 2 min)
 //   accuracy_vs_speed --out DIR --sedov    also the 3-D Sedov blast (opt-in, slow): SPH variants
-//                                          on n^3 lattices, --sedov-n 16,24,32 by default (64 is
-//                                          hours on one thread), DIR/accuracy_vs_speed_sedov.csv
+//                                          on n^3 lattices, --sedov-n 16,24,32 by default (one
+//                                          64^3 run is 6-8 min on one thread, all three variants
+//                                          20 min per repeat), DIR/accuracy_vs_speed_sedov.csv
 //
 // Methods. Grid (sph/grid): lax-wendroff (Lapidus nu = 1), operator-split (von Neumann-Richtmyer
 // C = 2), godunov (MUSCL-Hancock, HLLC, van Leer), each at its default Courant number, on

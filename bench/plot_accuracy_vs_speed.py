@@ -141,7 +141,9 @@ def plot_sedov(path, png):
         ax.plot([p[0] for p in front], [p[1] for p in front], "o", ms=9, mfc="none", mec="k", label="Pareto front")
         ax.set_xscale("log")
         ax.set_yscale("log")
-        ax.set_xlabel("wall time [s] (median, one thread)")
+        reps = sorted({int(r["repeats"]) for r in rows if r.get("repeats")})
+        how = "median" if reps == [3] or not reps else "median of " + " or ".join(str(k) for k in reps[::-1]) + " runs"
+        ax.set_xlabel(f"wall time [s] ({how}, one thread)")
         ax.set_ylabel(title)
         ax.set_title(f"3-D Sedov, t = 0.05: {title}")
         ax.grid(True, which="both", alpha=0.25)
