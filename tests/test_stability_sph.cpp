@@ -19,6 +19,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "sph/analytic/l1.hpp"
 #include "sph/analytic/riemann.hpp"
 #include "sph/scenes/shock_tube.hpp"
 
@@ -113,4 +114,38 @@ TEST_CASE("SPH Sod without artificial viscosity: particles interpenetrate at the
     CHECK(av.noise < 0.02);
     CHECK(av.l1_v < 0.5 * bare.l1_v);
   }
+}
+
+// The strong shock of the grid cases (test_stability_grid): Toro (2009) test 3, (rho, v, p) =
+// (1, 0, 1000) | (1, 0, 0.01), pressure ratio 1e5, gamma = 1.4, t = 0.012, with the shock-tube
+// example's defaults (scenes::ShockTubeDefaults: Morris-Monaghan switch, XSPH, entropy-conserving
+// energy). SPH survives it and converges at first order, as a discontinuous solution allows.
+// Stated sizes (measured with sod_shock_tube at 250 / 500 / 1000 / 2000 particles: L1(rho)
+// 0.0599 / 0.0310 / 0.0150 / 0.0076): both runs finish without an InstabilityError, the order of
+// L1(rho) from 250 to 500 lies in [0.8, 1.3], and L1(rho) at 500 particles < 0.046, the Godunov
+// scheme's error at 400 cells in test_stability_grid (a Lagrangian method concentrates its
+// particles in the compressed shell).
+TEST_CASE("SPH survives the strong shock of Toro's test 3 and converges at first order",
+          "[stability][sph][strong-shock]") {
+  using Def = scenes::ShockTubeDefaults;
+  const analytic::Primitive left{1.0, 0.0, 1000.0}, right{1.0, 0.0, 0.01};
+  const double g = 1.4, t = 0.012;
+  const analytic::ExactRiemann exact(left, right, g);
+  std::vector<double> l1;
+  for (std::size_t n : {250, 500}) {
+    auto tube = Def::tube(left, right, n, g, t);
+    Simulation<Def::Scene> sim(tube.particles, Def::parameters(g), tube.box);
+    REQUIRE_NOTHROW(sim.advance_to(t));
+    const auto& p = sim.particles();
+    const auto e = analytic::riemann_l1(p.x.row(0), p.rho, p.v.row(0), p.p, exact, t, 0.0, -0.4, 0.4);
+    INFO("N = " << n << ": L1 rho " << e.rho << ", v " << e.v << ", p " << e.p << ", " << sim.state().step
+                << " steps");
+    CHECK(std::isfinite(e.rho));
+    l1.push_back(e.rho);
+  }
+  const double order = std::log2(l1[0] / l1[1]);
+  INFO("L1(rho) " << l1[0] << " -> " << l1[1] << ": order " << order);
+  CHECK(order >= 0.8);
+  CHECK(order <= 1.3);
+  CHECK(l1[1] < 0.046);
 }
