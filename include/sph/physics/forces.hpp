@@ -85,7 +85,23 @@ void compute_forces(P& p, const Finder& finder, const ForceParams<typename P::Sc
   const S* dwn = sc.dwnorm.data();
   const S* Pp = sc.P.data();
 
-  finder.for_all(Kernel::support, Query::symmetric, [&](Index i, Index j, const VecD& rij, S r2) {
+  // Sums of particle i, kept per thread while the walk visits i's neighbours and stored when it
+  // is done with i (the same additions in the same order as updating the arrays per pair).
+  struct Sums {
+    VecD a = VecD::Zero(), vx = VecD::Zero();
+    S du = 0, vsig = 0;
+  };
+  auto make = [] { return Sums{}; };
+  auto done = [&](Sums& s, Index i) {
+    const auto ci = static_cast<Eigen::Index>(i);
+    p.a.col(ci) = s.a;
+    if constexpr (energy) p.du[i] = s.du;
+    if constexpr (Ph.xsph) p.vxsph.col(ci) = s.vx;
+    vsig[i] = std::max(vsig[i], s.vsig);
+    s = Sums{};
+  };
+  finder.for_all_particles(Kernel::support, Query::symmetric, make, [&](Sums& s, Index i, Index j, const VecD& rij,
+                                                                          S r2) {
     if (!(r2 > S(0))) return;  // i itself (and exactly coincident particles): no force
     const auto ci = static_cast<Eigen::Index>(i), cj = static_cast<Eigen::Index>(j);
     const S r = std::sqrt(r2);
@@ -122,12 +138,12 @@ void compute_forces(P& p, const Finder& finder, const ForceParams<typename P::Sc
     if constexpr (Ph.xsph) {
       const S Wbar = S(0.5) * Kernel::sigma *
                      (ipow_dim<D>(hinv[i]) * shape::f(r * hinv[i]) + ipow_dim<D>(hinv[j]) * shape::f(r * hinv[j]));
-      p.vxsph.col(ci) += xsph_term<D>(mj, vij, rhobar, Wbar, eps);
+      s.vx += xsph_term<D>(mj, vij, rhobar, Wbar, eps);
     }
-    vsig[i] = std::max(vsig[i], signal_velocity(ci_, cj_, w, beta));
-    p.a.col(ci) += coeff * rhat;
-    if constexpr (energy) p.du[i] += du;
-  });
+    s.vsig = std::max(s.vsig, signal_velocity(ci_, cj_, w, beta));
+    s.a += coeff * rhat;
+    if constexpr (energy) s.du += du;
+  }, done);
 }
 
 /// The same with a scratch of its own (convenient; the engine keeps one between steps).

@@ -198,20 +198,6 @@ bool solve_one_h(P& p, const Finder& finder, const SmoothingLengthParams<typenam
   return false;
 }
 
-inline int thread_id() {
-#ifdef _OPENMP
-  return omp_get_thread_num();
-#else
-  return 0;
-#endif
-}
-inline int max_threads() {
-#ifdef _OPENMP
-  return omp_get_max_threads();
-#else
-  return 1;
-#endif
-}
 }  // namespace detail
 
 /// Solve h_i and rho_i together for every particle (starting from the stored h_i, which must be
@@ -219,66 +205,26 @@ inline int max_threads() {
 /// then(i, cache, h_i) with the neighbours within the cache radius (a superset of those within
 /// support * h_i). Throws InstabilityError if a particle does not converge.
 ///
-/// The neighbours are gathered by the finder's grouped walk, for_all(margin * support, gather):
-/// the calls for one i arrive together on one thread (every finder here does so), and i is solved
-/// when the next particle's calls begin. A particle whose calls were not contiguous, or whose h
-/// outgrows the cache, gathers its neighbours again by a walk of its own. Each i's result depends
-/// only on its neighbours in the finder's fixed order, not on the thread that solves it.
+/// The neighbours are gathered by the finder's grouped walk, for_all_particles(margin * support,
+/// gather), into a cache per thread; when the walk is done with i, i is solved on that thread. A
+/// particle whose h outgrows the cache gathers its neighbours again by a walk of its own. Each
+/// i's result depends only on its neighbours in the finder's fixed order, not on the thread.
 template <class Kernel, class P, class Finder, class Then>
 void solve_density_h(P& p, const Finder& finder, const SmoothingLengthParams<typename P::Scalar>& prm,
                      Then&& then) {
   using S = typename P::Scalar;
   constexpr int D = P::dim;
   using Cache = NeighbourCache<D, S>;
-  const std::size_t n = p.size();
   detail::FirstFailure fail;
   const S margin_support = prm.cache_margin * Kernel::support;
-  struct Pending {
-    long long i = -1;
-    bool skip = false;
-    Cache cache;
-  };
-  std::vector<Pending> pend(static_cast<std::size_t>(detail::max_threads()));
-  std::vector<unsigned char> started(n, 0), broken(n, 0);
-  auto solve = [&](Index i, Cache& cache, S radius) {
-    if (detail::solve_one_h<Kernel>(p, finder, prm, i, cache, radius, fail)) then(i, cache, p.h[i]);
-  };
-  auto flush = [&](Pending& q) {
-    if (q.i >= 0 && !q.skip) {
-      const auto i = static_cast<Index>(q.i);
-      solve(i, q.cache, margin_support * p.h[i]);
-    }
-    q.i = -1;
-    q.skip = false;
-    q.cache.clear();
-  };
-  finder.for_all(margin_support, Query::gather, [&](Index i, Index j, const Vec<D, S>& rij, S r2) {
-    Pending& q = pend[static_cast<std::size_t>(detail::thread_id())];
-    if (q.i != static_cast<long long>(i)) {
-      flush(q);
-      q.i = static_cast<long long>(i);
-      if (started[i]) {  // i's calls were split: redo it below
-        q.skip = true;
-        broken[i] = 1;
-      }
-      started[i] = 1;
-    }
-    if (!q.skip) q.cache.push(j, rij, r2, p.m[j]);
-  });
-  for (auto& q : pend) flush(q);
-  std::vector<Index> redo;
-  for (Index i = 0; i < n; ++i)
-    if (!started[i] || broken[i]) redo.push_back(i);
-  const auto nr = static_cast<long long>(redo.size());
-#pragma omp parallel if (redo.size() >= min_parallel_particles / 16)
-  {
-    Cache cache;
-#pragma omp for schedule(dynamic, 16)
-    for (long long k = 0; k < nr; ++k) {
-      cache.clear();
-      solve(redo[static_cast<std::size_t>(k)], cache, S(0));  // radius 0: solve_one_h gathers by its own walk
-    }
-  }
+  finder.for_all_particles(
+      margin_support, Query::gather, [] { return Cache{}; },
+      [&](Cache& cache, Index, Index j, const Vec<D, S>& rij, S r2) { cache.push(j, rij, r2, p.m[j]); },
+      [&](Cache& cache, Index i) {
+        if (detail::solve_one_h<Kernel>(p, finder, prm, i, cache, margin_support * p.h[i], fail))
+          then(i, cache, p.h[i]);
+        cache.clear();
+      });
   if (fail.index >= 0) throw InstabilityError(fail.what);
 }
 

@@ -42,6 +42,24 @@ class BruteForce {
       else for_each_neighbour_symmetric(i, support, g);
     }
   }
+  /// As Octree::for_all_particles: per-thread ctx = make(), f(ctx, i, j, r_ij, r^2) for i's
+  /// neighbours, then done(ctx, i), on one thread.
+  template <class Make, class F, class Done>
+  void for_all_particles(S support, Query q, Make&& make, F&& f, Done&& done) const {
+    const auto n = static_cast<long long>(size());
+#pragma omp parallel
+    {
+      auto ctx = make();
+#pragma omp for schedule(dynamic, 64)
+      for (long long ii = 0; ii < n; ++ii) {
+        const auto i = static_cast<Index>(ii);
+        auto g = [&](Index j, const Vec<D, S>& rij, S r2) { f(ctx, i, j, rij, r2); };
+        if (q == Query::gather) for_each_neighbour(i, support * h_[i], g);
+        else for_each_neighbour_symmetric(i, support, g);
+        done(ctx, i);
+      }
+    }
+  }
 
  private:
   // Every image of j within radius(j): along a periodic axis of length L, the images are

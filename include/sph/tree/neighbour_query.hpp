@@ -17,6 +17,10 @@
 //        calling f(Index i, Index j, const Vec<D,S>& rij, S r2). All calls for one i come from
 //        one thread, in an order that does not depend on the number of threads, so per-particle
 //        sums accumulated in f are bit-identical whatever the thread count.
+//   template <class Make, class F, class Done>
+//   void for_all_particles(S support, Query q, Make&& make, F&& f, Done&& done) const;
+//        the same walk with per-thread state ctx = make() (once per thread): f(ctx, i, j, rij, r2)
+//        for each neighbour of i, then done(ctx, i), all on one thread.
 namespace sph {
 
 enum class Query {

@@ -257,6 +257,31 @@ class Octree {
     });
   }
 
+  /// The walk of for_all with per-thread state and a close per particle: ctx = make() once per
+  /// thread, then for every particle i, on one thread, f(ctx, i, j, r_ij, r^2) for each of its
+  /// neighbours in for_all's order followed by done(ctx, i). A loop that sums over i's
+  /// neighbours keeps its sums in ctx and stores them in done, instead of updating arrays per
+  /// pair. f and done run inside an OpenMP region and must not throw.
+  template <class Make, class F, class Done>
+  void for_all_particles(S support, Query q, Make&& make, F&& f, Done&& done) const {
+    check_support(support, "for_all_particles");
+    check_reach(support * S(root_hmax()), "for_all_particles", "support * max h");
+    dispatch(q, [&](auto sym, auto periodic) {
+      const long long nl = static_cast<long long>(groups_.size());
+#pragma omp parallel
+      {
+        Scratch sc;
+        auto ctx = make();
+        auto pair = [&](Index i, Index j, const Vec<D, S>& rij, S r2) { f(ctx, i, j, rij, r2); };
+        auto close = [&](Index i) { done(ctx, i); };
+#pragma omp for schedule(dynamic, 2)
+        for (long long g = 0; g < nl; ++g)
+          visit_group<decltype(sym)::value, decltype(periodic)::value>(groups_[static_cast<std::size_t>(g)], support,
+                                                                       sc, pair, close);
+      }
+    });
+  }
+
   /// Compact neighbour lists for query q, in tree order of i and the order for_all visits;
   /// r_ij is stored too when with_rij (D more scalars per pair).
   NeighbourLists<D, S> neighbour_lists(S support, Query q, bool with_rij = false) const {
@@ -596,6 +621,11 @@ class Octree {
   // (tree/candidate_filter.hpp) and f is called for its hits in candidate order.
   template <bool Sym, bool Periodic, class F>
   void visit_group(std::uint32_t g, S support, Scratch& sc, F&& f) const {
+    visit_group<Sym, Periodic>(g, support, sc, f, [](Index) {});
+  }
+  // ... and done(i) after the calls of each particle i.
+  template <bool Sym, bool Periodic, class F, class Done>
+  void visit_group(std::uint32_t g, S support, Scratch& sc, F&& f, Done&& done) const {
     constexpr std::uint32_t cs = detail::chunk_size;
     const Node& grp = nodes_[g];
     Vec<D, S> qlo, qhi;
@@ -646,6 +676,7 @@ class Octree {
         }
         f(Index(i), Index(j), std::as_const(rij), sc.r2[q]);
       }
+      done(Index(i));
     }
   }
 
