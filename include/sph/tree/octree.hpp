@@ -243,18 +243,10 @@ class Octree {
   /// an OpenMP region and must not throw.
   template <class F>
   void for_all(S support, Query q, F&& f) const {
-    check_support(support, "for_all");
-    check_reach(support * S(root_hmax()), "for_all", "support * max h");
-    dispatch(q, [&](auto sym, auto periodic) {
-      const long long nl = static_cast<long long>(groups_.size());
-#pragma omp parallel
-      {
-        Scratch sc;
-#pragma omp for schedule(dynamic, 2)
-        for (long long g = 0; g < nl; ++g)
-          visit_group<decltype(sym)::value, decltype(periodic)::value>(groups_[static_cast<std::size_t>(g)], support, sc, f);
-      }
-    });
+    struct None {};
+    grouped_walk(
+        "for_all", support, q, [] { return None{}; },
+        [&f](None&, Index i, Index j, const Vec<D, S>& rij, S r2) { f(i, j, rij, r2); }, [](None&, Index) {});
   }
 
   /// The walk of for_all with per-thread state and a close per particle: ctx = make() once per
@@ -264,22 +256,7 @@ class Octree {
   /// pair. f and done run inside an OpenMP region and must not throw.
   template <class Make, class F, class Done>
   void for_all_particles(S support, Query q, Make&& make, F&& f, Done&& done) const {
-    check_support(support, "for_all_particles");
-    check_reach(support * S(root_hmax()), "for_all_particles", "support * max h");
-    dispatch(q, [&](auto sym, auto periodic) {
-      const long long nl = static_cast<long long>(groups_.size());
-#pragma omp parallel
-      {
-        Scratch sc;
-        auto ctx = make();
-        auto pair = [&](Index i, Index j, const Vec<D, S>& rij, S r2) { f(ctx, i, j, rij, r2); };
-        auto close = [&](Index i) { done(ctx, i); };
-#pragma omp for schedule(dynamic, 2)
-        for (long long g = 0; g < nl; ++g)
-          visit_group<decltype(sym)::value, decltype(periodic)::value>(groups_[static_cast<std::size_t>(g)], support,
-                                                                       sc, pair, close);
-      }
-    });
+    grouped_walk("for_all_particles", support, q, make, f, done);
   }
 
   /// Compact neighbour lists for query q, in tree order of i and the order for_all visits;
@@ -613,6 +590,27 @@ class Octree {
     else if (sym) g(T{}, F{});
     else if (periodic_) g(F{}, T{});
     else g(F{}, F{});
+  }
+
+  // for_all and for_all_particles: every query group in parallel, per-thread scratch and ctx.
+  template <class Make, class F, class Done>
+  void grouped_walk(const char* name, S support, Query q, Make&& make, F&& f, Done&& done) const {
+    check_support(support, name);
+    check_reach(support * S(root_hmax()), name, "support * max h");
+    dispatch(q, [&](auto sym, auto periodic) {
+      const long long nl = static_cast<long long>(groups_.size());
+#pragma omp parallel
+      {
+        Scratch sc;
+        auto ctx = make();
+        auto pair = [&](Index i, Index j, const Vec<D, S>& rij, S r2) { f(ctx, i, j, rij, r2); };
+        auto close = [&](Index i) { done(ctx, i); };
+#pragma omp for schedule(dynamic, 2)
+        for (long long g = 0; g < nl; ++g)
+          visit_group<decltype(sym)::value, decltype(periodic)::value>(groups_[static_cast<std::size_t>(g)], support,
+                                                                       sc, pair, close);
+      }
+    });
   }
 
   // The grouped walk. One tree walk for the group node g (reach: the largest support * h in it,
