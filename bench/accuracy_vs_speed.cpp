@@ -39,6 +39,8 @@
 #include <fstream>
 #include <functional>
 #include <string>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 #ifdef _OPENMP
@@ -230,6 +232,20 @@ double fitted_order(const std::vector<double>& x, const std::vector<double>& y) 
   return -(kk * sxy - sx * sy) / (kk * sxx - sx * sx);
 }
 
+// Run `run` `repeats` times: its (last) result and the median wall time.
+template <class Run>
+auto median_run(int repeats, Run&& run) {
+  std::vector<double> walls;
+  decltype(run()) r{};
+  for (int k = 0; k < repeats; ++k) {
+    const auto t0 = std::chrono::steady_clock::now();
+    r = run();
+    walls.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+  std::sort(walls.begin(), walls.end());
+  return std::pair{r, walls[walls.size() / 2]};
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -276,20 +292,14 @@ int main(int argc, char** argv) {
     if (!selected(m.name, only)) continue;
     std::vector<double> ns, er, ev, ep, wt;
     for (std::size_t n : m.resolutions) {
-      std::vector<double> walls;
       Result r;
+      double wall = 0;
       try {
-        for (int k = 0; k < repeats; ++k) {
-          const auto t0 = std::chrono::steady_clock::now();
-          r = m.run(n);
-          walls.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-        }
+        std::tie(r, wall) = median_run(repeats, [&] { return m.run(n); });
       } catch (const sph::Error& e) {
         std::fprintf(stderr, "accuracy_vs_speed: %s at n = %zu failed: %s\n", m.name.c_str(), n, e.what());
         continue;
       }
-      std::sort(walls.begin(), walls.end());
-      const double wall = walls[walls.size() / 2];
       csv << m.family << ',' << m.name << ',' << n << ',' << wall << ',' << r.e.rho << ',' << r.e.v << ','
           << r.e.p << ',' << r.steps << ',' << repeats << '\n';
       csv.flush();
@@ -320,20 +330,15 @@ int main(int argc, char** argv) {
     for (const SedovMethod& m : sedov_methods()) {
       if (!selected(m.name, only)) continue;
       for (int n : sedov_n) {
-        std::vector<double> walls;
         SedovResult r{};
+        double wall = 0;
         try {
-          for (int k = 0; k < repeats; ++k) {
-            const auto t0 = std::chrono::steady_clock::now();
-            r = m.run(n);
-            walls.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-          }
+          std::tie(r, wall) = median_run(repeats, [&] { return m.run(n); });
         } catch (const sph::Error& e) {
           std::fprintf(stderr, "accuracy_vs_speed: %s at n = %d^3 failed: %s\n", m.name.c_str(), n, e.what());
           continue;
         }
-        std::sort(walls.begin(), walls.end());
-        const double wall = walls[walls.size() / 2], rel = std::abs(r.R - r.R_exact) / r.R_exact;
+        const double rel = std::abs(r.R - r.R_exact) / r.R_exact;
         sc << m.name << ',' << n * n * n << ',' << wall << ',' << r.R << ',' << r.R_exact << ',' << rel << ','
            << r.l1_rho << ',' << r.steps << ',' << repeats << '\n';
         sc.flush();
