@@ -33,6 +33,9 @@ target_include_directories(sph INTERFACE
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(sph INTERFACE Eigen3::Eigen)
+# No errno from math functions: std::sqrt and friends then compile to one instruction, which is
+# what lets the loops over a particle's neighbours vectorise (nothing here reads errno).
+target_compile_options(sph INTERFACE $<$<COMPILE_LANG_AND_ID:CXX,GNU,Clang>:-fno-math-errno>)
 if(OpenMP_CXX_FOUND)
   target_link_libraries(sph INTERFACE OpenMP::OpenMP_CXX)
 endif()

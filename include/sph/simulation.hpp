@@ -230,27 +230,16 @@ class Simulation {
   void density_pass(bool initial) {
     constexpr bool continuity = Ph.density == DensityMethod::continuity;
     constexpr bool gradients = F.velocity_gradients || F.continuity;
-    constexpr S support = Kernel::support;
     auto rates = [this](Index i, const auto& cache, S h) {
       if constexpr (continuity) p_.omega[i] = S(1);
       if constexpr (gradients) {
-        const auto c = static_cast<Eigen::Index>(i);
-        const Vec<D, S> vi = p_.v.col(c);
-        VelocityGradient<D, S> vg;
-        S drho = 0;
-        const S rmax2 = support * h * support * h;
-        for (const auto& e : cache) {
-          if (!(e.r2 < rmax2) || !(e.r2 > S(0))) continue;
-          const Vec<D, S> gw = Kernel::gradW(e.rij, e.r, h);
-          const Vec<D, S> vij = vi - p_.v.col(static_cast<Eigen::Index>(e.j));
-          vg.add(p_.m[e.j], vij, gw);
-          if constexpr (F.continuity) drho += continuity_term<D>(p_.m[e.j], vij, gw);
-        }
+        const auto vg = velocity_gradient_sums<Kernel>(cache, p_.v.data(), i, h);
         if constexpr (F.velocity_gradients) {
           p_.divv[i] = vg.divergence(p_.omega[i], p_.rho[i]);
           p_.curlv[i] = vg.curl_norm(p_.omega[i], p_.rho[i]);
         }
-        if constexpr (F.continuity) p_.drho[i] = drho;
+        // D rho_i/Dt = sum_j m_j v_ij . grad_i W_ij(h_i) (continuity.hpp) is the divergence sum
+        if constexpr (F.continuity) p_.drho[i] = vg.div;
       }
     };
     if (Ph.adaptive_h && (!continuity || initial)) {

@@ -50,7 +50,6 @@ void compute_forces(P& p, const Finder& finder, const ForceParams<typename P::Sc
                     std::vector<typename P::Scalar>& vsig, ForceScratch<typename P::Scalar>& sc) {
   using S = typename P::Scalar;
   constexpr int D = P::dim;
-  using VecD = Vec<D, S>;
   using shape = typename Kernel::shape;
   constexpr Fields F = P::fields;
   constexpr bool energy = F.energy;
@@ -74,76 +73,99 @@ void compute_forces(P& p, const Finder& finder, const ForceParams<typename P::Sc
     sc.dwnorm[i] = Kernel::sigma * ipow_dim<D>(hinv) * hinv;
     sc.P[i] = pressure_over_rho2(p.p[i], p.rho[i], p.omega[i]);
     if constexpr (balsara) sc.bal[i] = balsara_factor(p.divv[i], p.curlv[i], p.cs[i], p.h[i]);
-    p.a.col(static_cast<Eigen::Index>(i)).setZero();
-    if constexpr (energy) p.du[i] = S(0);
-    if constexpr (Ph.xsph) p.vxsph.col(static_cast<Eigen::Index>(i)).setZero();
-    vsig[i] = S(2) * p.cs[i];
   }
   const S alpha0 = prm.viscosity.alpha, beta = prm.viscosity.beta, eta2 = prm.viscosity.eta2;
   const S alpha_u = prm.conductivity.alpha_u, eps = prm.xsph.epsilon;
+  // Plain pointers for the loop over a particle's neighbours, which the compiler vectorises
+  // (gathering j's fields): v is D x N column-major, so v_j[d] = v[D j + d].
   const S* hinv = sc.hinv.data();
   const S* dwn = sc.dwnorm.data();
   const S* Pp = sc.P.data();
+  const S* bal = balsara ? sc.bal.data() : nullptr;
+  const S* v = p.v.data();
+  const S *m = p.m.data(), *rho = p.rho.data(), *cs = p.cs.data(), *h = p.h.data();
+  const S* alpha = nullptr;
+  if constexpr (per_particle_alpha) alpha = p.alpha.data();
+  const S *u = nullptr, *pr = nullptr;
+  if constexpr (Ph.conductivity) {
+    u = p.u.data();
+    pr = p.p.data();
+  }
 
-  // Sums of particle i, kept per thread while the walk visits i's neighbours and stored when it
-  // is done with i (the same additions in the same order as updating the arrays per pair).
-  struct Sums {
-    VecD a = VecD::Zero(), vx = VecD::Zero();
-    S du = 0, vsig = 0;
-  };
-  auto make = [] { return Sums{}; };
-  auto done = [&](Sums& s, Index i) {
-    const auto ci = static_cast<Eigen::Index>(i);
-    p.a.col(ci) = s.a;
-    if constexpr (energy) p.du[i] = s.du;
-    if constexpr (Ph.xsph) p.vxsph.col(ci) = s.vx;
-    vsig[i] = std::max(vsig[i], s.vsig);
-    s = Sums{};
-  };
-  finder.for_all_particles(Kernel::support, Query::symmetric, make, [&](Sums& s, Index i, Index j, const VecD& rij,
-                                                                          S r2) {
-    if (!(r2 > S(0))) return;  // i itself (and exactly coincident particles): no force
-    const auto ci = static_cast<Eigen::Index>(i), cj = static_cast<Eigen::Index>(j);
-    const S r = std::sqrt(r2);
-    const S rinv = S(1) / r;
-    const VecD rhat = rij * rinv;
-    const S dWi = dwn[i] * shape::df(r * hinv[i]), dWj = dwn[j] * shape::df(r * hinv[j]);
-    const VecD vij = p.v.col(ci) - p.v.col(cj);
-    const S w = vij.dot(rhat);
-    const S mj = p.m[j], Pi = Pp[i], Pj = Pp[j];
-    S coeff = pressure_force(mj, Pi, Pj, dWi, dWj);
-    S du = 0;
-    if constexpr (energy) {
-      if constexpr (Ph.energy == EnergyForm::symmetric) du += pressure_heating_symmetric(mj, Pi, Pj, dWi, dWj, w);
-      else du += pressure_heating_asymmetric(mj, Pi, dWi, w);
-    }
-    const S rhobar = S(0.5) * (p.rho[i] + p.rho[j]);
-    const S dWbar = S(0.5) * (dWi + dWj);
-    const S ci_ = p.cs[i], cj_ = p.cs[j];
-    if constexpr (Ph.viscosity) {
-      S alpha = alpha0, b = beta;
-      if constexpr (per_particle_alpha) alpha = S(0.5) * (p.alpha[i] + p.alpha[j]);
-      if constexpr (balsara) {
-        const S f = S(0.5) * (sc.bal[i] + sc.bal[j]);
-        alpha *= f;
-        b *= f;
+  // All sums of particle i over its neighbours in one loop, stored once when it is done. The
+  // additions follow the finder's fixed order of j (split into the vector lanes the same way
+  // whatever the thread), so a, du and v_sig do not depend on the thread count.
+  finder.for_all_spans(Kernel::support, Query::symmetric, [] { return 0; }, [&](int&, const NeighbourSpan<D, S>& s) {
+    const Index i = s.i;
+    const S hinv_i = hinv[i], dwn_i = dwn[i], P_i = Pp[i], rho_i = rho[i], c_i = cs[i], h_i = h[i];
+    const S alpha_i = per_particle_alpha ? alpha[i] : S(0), bal_i = balsara ? bal[i] : S(0);
+    const S u_i = Ph.conductivity ? u[i] : S(0), p_i = Ph.conductivity ? pr[i] : S(0);
+    S vi[D];
+    for (int d = 0; d < D; ++d) vi[d] = v[D * i + static_cast<std::size_t>(d)];
+    S a0 = 0, a1 = 0, a2 = 0, x0 = 0, x1 = 0, x2 = 0, du_i = 0, vs_i = 0;
+    const std::size_t count = s.count;
+#pragma omp simd reduction(+ : a0, a1, a2, x0, x1, x2, du_i) reduction(max : vs_i)
+    for (std::size_t k = 0; k < count; ++k) {
+      const std::size_t j = s.j[k];
+      const S r2 = s.r2[k];
+      const bool pair = r2 > S(0);  // i itself (and exactly coincident particles): no force
+      const S r = std::sqrt(r2);
+      const S rinv = pair ? S(1) / r : S(0);
+      S rhat[D], vij[D];
+      S w = 0;
+      for (int d = 0; d < D; ++d) {
+        rhat[d] = s.rij[d][k] * rinv;
+        vij[d] = vi[d] - v[D * j + static_cast<std::size_t>(d)];
+        w += vij[d] * rhat[d];
       }
-      const S Pi_ij = monaghan_viscosity(w * r, r2, S(0.5) * (p.h[i] + p.h[j]), S(0.5) * (ci_ + cj_), rhobar,
-                                         alpha, b, eta2);
-      coeff -= mj * Pi_ij * dWbar;
-      if constexpr (energy) du += S(0.5) * mj * Pi_ij * dWbar * w;
+      const S dWi = dwn_i * shape::df(r * hinv_i), dWj = dwn[j] * shape::df(r * hinv[j]);
+      const S mj = m[j], Pj = Pp[j];
+      S coeff = pressure_force(mj, P_i, Pj, dWi, dWj);
+      S du = 0;
+      if constexpr (energy) {
+        if constexpr (Ph.energy == EnergyForm::symmetric) du += pressure_heating_symmetric(mj, P_i, Pj, dWi, dWj, w);
+        else du += pressure_heating_asymmetric(mj, P_i, dWi, w);
+      }
+      const S rhobar = S(0.5) * (rho_i + rho[j]);
+      const S dWbar = S(0.5) * (dWi + dWj);
+      const S c_j = cs[j];
+      if constexpr (Ph.viscosity) {
+        S al = alpha0, b = beta;
+        if constexpr (per_particle_alpha) al = S(0.5) * (alpha_i + alpha[j]);
+        if constexpr (balsara) {
+          const S f = S(0.5) * (bal_i + bal[j]);
+          al *= f;
+          b *= f;
+        }
+        const S Pi_ij =
+            monaghan_viscosity(w * r, r2, S(0.5) * (h_i + h[j]), S(0.5) * (c_i + c_j), rhobar, al, b, eta2);
+        coeff -= mj * Pi_ij * dWbar;
+        if constexpr (energy) du += S(0.5) * mj * Pi_ij * dWbar * w;
+      }
+      if constexpr (Ph.conductivity) du += price_conductivity(mj, alpha_u, u_i, u[j], p_i, pr[j], rhobar, dWbar);
+      if constexpr (Ph.xsph) {
+        const S Wbar = S(0.5) * Kernel::sigma *
+                       (ipow_dim<D>(hinv_i) * shape::f(r * hinv_i) + ipow_dim<D>(hinv[j]) * shape::f(r * hinv[j]));
+        const S wx = pair ? xsph_weight(mj, rhobar, Wbar, eps) : S(0);
+        x0 += wx * vij[0];
+        if constexpr (D > 1) x1 += wx * vij[1];
+        if constexpr (D > 2) x2 += wx * vij[2];
+      }
+      const S fa = pair ? coeff : S(0);
+      a0 += fa * rhat[0];
+      if constexpr (D > 1) a1 += fa * rhat[1];
+      if constexpr (D > 2) a2 += fa * rhat[2];
+      if constexpr (energy) du_i += pair ? du : S(0);
+      vs_i = std::max(vs_i, pair ? signal_velocity(c_i, c_j, w, beta) : S(0));
     }
-    if constexpr (Ph.conductivity)
-      du += price_conductivity(mj, alpha_u, p.u[i], p.u[j], p.p[i], p.p[j], rhobar, dWbar);
-    if constexpr (Ph.xsph) {
-      const S Wbar = S(0.5) * Kernel::sigma *
-                     (ipow_dim<D>(hinv[i]) * shape::f(r * hinv[i]) + ipow_dim<D>(hinv[j]) * shape::f(r * hinv[j]));
-      s.vx += xsph_term<D>(mj, vij, rhobar, Wbar, eps);
-    }
-    s.vsig = std::max(s.vsig, signal_velocity(ci_, cj_, w, beta));
-    s.a += coeff * rhat;
-    if constexpr (energy) s.du += du;
-  }, done);
+    const auto ci = static_cast<Eigen::Index>(i);
+    const S as[3] = {a0, a1, a2}, xs[3] = {x0, x1, x2};
+    for (int d = 0; d < D; ++d) p.a(d, ci) = as[d];
+    if constexpr (energy) p.du[i] = du_i;
+    if constexpr (Ph.xsph)
+      for (int d = 0; d < D; ++d) p.vxsph(d, ci) = xs[d];
+    vsig[i] = std::max(S(2) * c_i, vs_i);
+  });
 }
 
 /// The same with a scratch of its own (convenient; the engine keeps one between steps).

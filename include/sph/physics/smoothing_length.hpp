@@ -16,15 +16,13 @@
 // h grows past it. After convergence the caller's `then(i, cache, h_i)` sees the cached
 // neighbours (used for velocity gradients and the continuity rate).
 #include <algorithm>
+#include <array>
+#include <cstdint>
 #include <cmath>
 #include <limits>
 #include <string>
 #include <utility>
 #include <vector>
-
-#ifdef _OPENMP
-#include <omp.h>
-#endif
 
 #include "sph/core/errors.hpp"
 #include "sph/core/types.hpp"
@@ -64,31 +62,76 @@ struct NeighbourEntry {
   S r2, r, m;
 };
 
-/// The neighbours of one particle, iterable as NeighbourEntry; |r_ij| and m_j are also kept in
-/// contiguous arrays so that the Newton iterations over them vectorise.
+/// The neighbours of one particle, structure of arrays (j, r_ij per axis, |r_ij|^2, |r_ij|,
+/// m_j), so that the loops over them vectorise; also iterable as NeighbourEntry.
 template <int D, class S>
 class NeighbourCache {
  public:
   void clear() {
-    e_.clear();
+    j_.clear();
+    for (auto& r : rij_) r.clear();
+    r2_.clear();
     r_.clear();
     m_.clear();
   }
   void push(Index j, const Vec<D, S>& rij, S r2, S m) {
-    const S r = std::sqrt(r2);
-    e_.push_back({j, rij, r2, r, m});
-    r_.push_back(r);
+    j_.push_back(static_cast<std::uint32_t>(j));
+    for (int d = 0; d < D; ++d) rij_[d].push_back(rij[d]);
+    r2_.push_back(r2);
+    r_.push_back(std::sqrt(r2));
     m_.push_back(m);
   }
-  std::size_t size() const { return e_.size(); }
-  auto begin() const { return e_.begin(); }
-  auto end() const { return e_.end(); }
+  /// The neighbours of a finder's span, with the masses m[j].
+  void assign(const NeighbourSpan<D, S>& s, const S* m) {
+    const std::size_t n = s.count;
+    j_.assign(s.j, s.j + n);
+    for (int d = 0; d < D; ++d) rij_[d].assign(s.rij[d], s.rij[d] + n);
+    r2_.assign(s.r2, s.r2 + n);
+    r_.resize(n);
+    m_.resize(n);
+    S* r = r_.data();
+    S* mm = m_.data();
+    const S* r2 = s.r2;
+    const std::uint32_t* j = s.j;
+#pragma omp simd
+    for (std::size_t k = 0; k < n; ++k) {
+      r[k] = std::sqrt(r2[k]);
+      mm[k] = m[j[k]];
+    }
+  }
+  std::size_t size() const { return j_.size(); }
+  const std::uint32_t* j() const { return j_.data(); }
+  const S* rij(int d) const { return rij_[static_cast<std::size_t>(d)].data(); }
+  const S* r2() const { return r2_.data(); }
   const S* r() const { return r_.data(); }
   const S* m() const { return m_.data(); }
+  NeighbourEntry<D, S> operator[](std::size_t k) const {
+    Vec<D, S> rij;
+    for (int d = 0; d < D; ++d) rij[d] = rij_[static_cast<std::size_t>(d)][k];
+    return {Index(j_[k]), rij, r2_[k], r_[k], m_[k]};
+  }
+
+  class iterator {
+   public:
+    iterator(const NeighbourCache* c, std::size_t k) : c_(c), k_(k) {}
+    NeighbourEntry<D, S> operator*() const { return (*c_)[k_]; }
+    iterator& operator++() {
+      ++k_;
+      return *this;
+    }
+    bool operator!=(const iterator& o) const { return k_ != o.k_; }
+
+   private:
+    const NeighbourCache* c_;
+    std::size_t k_;
+  };
+  iterator begin() const { return {this, 0}; }
+  iterator end() const { return {this, size()}; }
 
  private:
-  std::vector<NeighbourEntry<D, S>> e_;
-  std::vector<S> r_, m_;
+  std::vector<std::uint32_t> j_;
+  std::array<std::vector<S>, D> rij_;
+  std::vector<S> r2_, r_, m_;
 };
 
 /// The density target rho_h = m (eta/h)^D.
@@ -205,8 +248,8 @@ bool solve_one_h(P& p, const Finder& finder, const SmoothingLengthParams<typenam
 /// then(i, cache, h_i) with the neighbours within the cache radius (a superset of those within
 /// support * h_i). Throws InstabilityError if a particle does not converge.
 ///
-/// The neighbours are gathered by the finder's grouped walk, for_all_particles(margin * support,
-/// gather), into a cache per thread; when the walk is done with i, i is solved on that thread. A
+/// The neighbours are gathered by the finder's grouped walk, for_all_spans(margin * support,
+/// gather), into a cache per thread, and i is solved on that thread. A
 /// particle whose h outgrows the cache gathers its neighbours again by a walk of its own. Each
 /// i's result depends only on its neighbours in the finder's fixed order, not on the thread.
 template <class Kernel, class P, class Finder, class Then>
@@ -217,14 +260,13 @@ void solve_density_h(P& p, const Finder& finder, const SmoothingLengthParams<typ
   using Cache = NeighbourCache<D, S>;
   detail::FirstFailure fail;
   const S margin_support = prm.cache_margin * Kernel::support;
-  finder.for_all_particles(
-      margin_support, Query::gather, [] { return Cache{}; },
-      [&](Cache& cache, Index, Index j, const Vec<D, S>& rij, S r2) { cache.push(j, rij, r2, p.m[j]); },
-      [&](Cache& cache, Index i) {
-        if (detail::solve_one_h<Kernel>(p, finder, prm, i, cache, margin_support * p.h[i], fail))
-          then(i, cache, p.h[i]);
-        cache.clear();
-      });
+  finder.for_all_spans(margin_support, Query::gather, [] { return Cache{}; },
+                       [&](Cache& cache, const NeighbourSpan<D, S>& s) {
+                         const Index i = s.i;
+                         cache.assign(s, p.m.data());
+                         if (detail::solve_one_h<Kernel>(p, finder, prm, i, cache, margin_support * p.h[i], fail))
+                           then(i, cache, p.h[i]);
+                       });
   if (fail.index >= 0) throw InstabilityError(fail.what);
 }
 

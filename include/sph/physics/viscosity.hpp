@@ -35,9 +35,9 @@ struct ViscosityParams {
 /// Pi_ij of Monaghan 1992; vr = v_ij . r_ij, r2 = |r_ij|^2.
 template <class S>
 S monaghan_viscosity(S vr, S r2, S hbar, S cbar, S rhobar, S alpha, S beta, S eta2) {
-  if (!(vr < S(0))) return S(0);
+  // Written as a select, not an early return, so that a loop over neighbours vectorises.
   const S mu = hbar * vr / (r2 + eta2 * hbar * hbar);
-  return (-alpha * cbar * mu + beta * mu * mu) / rhobar;
+  return vr < S(0) ? (-alpha * cbar * mu + beta * mu * mu) / rhobar : S(0);
 }
 
 /// v_sig,ij = c_i + c_j - beta min(0, w_ij), w_ij = v_ij . r_ij/|r_ij|.

@@ -7,7 +7,6 @@
 #include <cmath>
 
 #include "sph/core/errors.hpp"
-#include "sph/core/types.hpp"
 
 namespace sph {
 
@@ -21,10 +20,11 @@ struct XsphParams {
   }
 };
 
-/// epsilon m_j (v_j - v_i) Wbar / rhobar: j's contribution to the XSPH velocity correction of i.
-template <int D, class S>
-Vec<D, S> xsph_term(S mj, const Vec<D, S>& vij, S rhobar, S Wbar, S epsilon) {
-  return -(epsilon * mj * Wbar / rhobar) * vij;
+/// The weight of v_ij = v_i - v_j in j's contribution to the XSPH correction of i:
+/// epsilon m_j (v_j - v_i) Wbar / rhobar = xsph_weight(...) * v_ij.
+template <class S>
+S xsph_weight(S mj, S rhobar, S Wbar, S epsilon) {
+  return -(epsilon * mj * Wbar / rhobar);
 }
 
 }  // namespace sph

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "sph/core/box.hpp"
@@ -57,6 +59,40 @@ class BruteForce {
         if (q == Query::gather) for_each_neighbour(i, support * h_[i], g);
         else for_each_neighbour_symmetric(i, support, g);
         done(ctx, i);
+      }
+    }
+  }
+  /// As Octree::for_all_spans: per-thread ctx = make(), then f(ctx, span) with all of i's
+  /// neighbours, in the order of for_all, on one thread.
+  template <class Make, class F>
+  void for_all_spans(S support, Query q, Make&& make, F&& f) const {
+    const auto n = static_cast<long long>(size());
+#pragma omp parallel
+    {
+      auto ctx = make();
+      std::vector<std::uint32_t> js;
+      std::array<std::vector<S>, D> rs;
+      std::vector<S> r2s;
+#pragma omp for schedule(dynamic, 64)
+      for (long long ii = 0; ii < n; ++ii) {
+        const auto i = static_cast<Index>(ii);
+        js.clear();
+        r2s.clear();
+        for (auto& r : rs) r.clear();
+        auto g = [&](Index j, const Vec<D, S>& rij, S r2) {
+          js.push_back(static_cast<std::uint32_t>(j));
+          for (int d = 0; d < D; ++d) rs[d].push_back(rij[d]);
+          r2s.push_back(r2);
+        };
+        if (q == Query::gather) for_each_neighbour(i, support * h_[i], g);
+        else for_each_neighbour_symmetric(i, support, g);
+        NeighbourSpan<D, S> s;
+        s.i = i;
+        s.count = js.size();
+        s.j = js.data();
+        for (int d = 0; d < D; ++d) s.rij[d] = rs[d].data();
+        s.r2 = r2s.data();
+        f(ctx, std::as_const(s));
       }
     }
   }

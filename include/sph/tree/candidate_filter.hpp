@@ -8,9 +8,10 @@
 //        r_ij = (x_i - x_j) + s,   r^2 = |r_ij|^2,
 //        gather:     r^2 < (support h_i)^2
 //        symmetric:  r^2 < (support max(h_i, h_j))^2
-//   and writes, for each hit in candidate order, its position p = 8 k + lane (k: index in the
-//   chunk list) to hit[] and its r^2 to r2[]; it returns the number of hits.
-// Buffers: kept holds count + 16 entries, hit and r2 hold 8 * count + 16 (whole-vector stores).
+//   and writes, for each hit in candidate order, its index j, the components of r_ij and r^2
+//   to the arrays of Hits (structure of arrays); it returns the number of hits.
+// Buffers: kept holds count + 16 entries, each array of Hits 8 * count + 16 (whole-vector
+// stores).
 // The AVX-512 path (double) culls eight chunks and tests eight particles per instruction and
 // compresses the survivors; the portable path is the same algorithm in scalar code.
 #include <array>
@@ -36,6 +37,14 @@ struct ChunkList {
   std::size_t count;
 };
 
+/// Where the hits of one particle go: j, r_ij (one array per axis) and r^2.
+template <int D, class S>
+struct Hits {
+  std::uint32_t* j;
+  std::array<S*, D> rij;
+  S* r2;
+};
+
 /// The particles in tree order.
 template <int D, class S>
 struct Positions {
@@ -46,7 +55,7 @@ struct Positions {
 
 template <int D, class S, bool Sym, bool Periodic>
 std::size_t select_portable(const std::array<S, D>& xi, S hi, S support, S tol, const ChunkList<D, S>& c,
-                            const Positions<D, S>& pos, std::uint32_t* kept, std::uint32_t* hit, S* r2) {
+                            const Positions<D, S>& pos, std::uint32_t* kept, const Hits<D, S>& out) {
   const S ri = support * hi, ri2 = ri * ri;
   std::size_t nk = 0;
   for (std::size_t k = 0; k < c.count; ++k) {
@@ -70,6 +79,7 @@ std::size_t select_portable(const std::array<S, D>& xi, S hi, S support, S tol, 
       for (int d = 0; d < D; ++d) {
         S a = xi[d] - pos.x[d][base + l];
         if constexpr (Periodic) a += c.shift[d][k];
+        out.rij[d][nh] = a;
         acc += a * a;
       }
       S lim = ri2;
@@ -77,8 +87,8 @@ std::size_t select_portable(const std::array<S, D>& xi, S hi, S support, S tol, 
         const S hj = pos.h[base + l], rad = support * (hi > hj ? hi : hj);
         lim = rad * rad;
       }
-      hit[nh] = static_cast<std::uint32_t>(chunk_size * k + l);
-      r2[nh] = acc;
+      out.j[nh] = static_cast<std::uint32_t>(base + l);
+      out.r2[nh] = acc;
       nh += acc < lim;
     }
   }
@@ -93,7 +103,7 @@ inline __m512d max8(__m512d a, __m512d b) { return _mm512_maskz_max_pd(__mmask8(
 template <int D, bool Sym, bool Periodic>
 std::size_t select_avx512(const std::array<double, D>& xi, double hi, double support, double tol,
                           const ChunkList<D, double>& c, const Positions<D, double>& pos, std::uint32_t* kept,
-                          std::uint32_t* hit, double* r2) {
+                          const Hits<D, double>& out) {
   const double ri = support * hi, rt = ri + tol;
   __m512d xv[D];
   for (int d = 0; d < D; ++d) xv[d] = _mm512_set1_pd(xi[d]);
@@ -104,12 +114,16 @@ std::size_t select_avx512(const std::array<double, D>& xi, double hi, double sup
   // Local copies of the array pointers: the integer vector stores below may alias anything, so
   // pointers read through c or pos would be reloaded after every store.
   const double *lo[D], *hi_[D], *sh[D], *x[D];
+  double* rij[D];
   for (int d = 0; d < D; ++d) {
     lo[d] = c.lo[d];
     hi_[d] = c.hi[d];
     sh[d] = c.shift[d];
     x[d] = pos.x[d];
+    rij[d] = out.rij[d];
   }
+  std::uint32_t* const jout = out.j;
+  double* const r2 = out.r2;
   const double* const reach = c.reach;
   const double* const h = pos.h;
   const std::uint32_t* const chunk = c.chunk;
@@ -142,11 +156,11 @@ std::size_t select_avx512(const std::array<double, D>& xi, double hi, double sup
     const std::uint32_t k = kept[q];
     const std::size_t base = chunk_size * chunk[k];
     const __mmask8 live = base + 8 <= n ? __mmask8(0xff) : __mmask8((1u << (n - base)) - 1);
-    __m512d acc = zero;
+    __m512d acc = zero, a[D];
     for (int d = 0; d < D; ++d) {
-      __m512d a = _mm512_sub_pd(xv[d], _mm512_maskz_loadu_pd(live, x[d] + base));
-      if constexpr (Periodic) a = _mm512_add_pd(a, _mm512_set1_pd(sh[d][k]));
-      acc = d == 0 ? _mm512_mul_pd(a, a) : _mm512_fmadd_pd(a, a, acc);
+      a[d] = _mm512_sub_pd(xv[d], _mm512_maskz_loadu_pd(live, x[d] + base));
+      if constexpr (Periodic) a[d] = _mm512_add_pd(a[d], _mm512_set1_pd(sh[d][k]));
+      acc = d == 0 ? _mm512_mul_pd(a[d], a[d]) : _mm512_fmadd_pd(a[d], a[d], acc);
     }
     __mmask8 in;
     if constexpr (Sym) {
@@ -156,9 +170,10 @@ std::size_t select_avx512(const std::array<double, D>& xi, double hi, double sup
       in = _mm512_mask_cmp_pd_mask(live, acc, ri2, _CMP_LT_OQ);
     }
     // Unconditional stores: a branch on `in` would be mispredicted about half the time.
-    const __m512i p = _mm512_add_epi32(lane, _mm512_set1_epi32(static_cast<int>(chunk_size * k)));
+    const __m512i j = _mm512_add_epi32(lane, _mm512_set1_epi32(static_cast<int>(base)));
     _mm512_storeu_pd(r2 + nh, _mm512_maskz_compress_pd(in, acc));
-    _mm512_storeu_si512(static_cast<void*>(hit + nh), _mm512_maskz_compress_epi32(__mmask16(in), p));
+    for (int d = 0; d < D; ++d) _mm512_storeu_pd(rij[d] + nh, _mm512_maskz_compress_pd(in, a[d]));
+    _mm512_storeu_si512(static_cast<void*>(jout + nh), _mm512_maskz_compress_epi32(__mmask16(in), j));
     nh += static_cast<std::size_t>(__builtin_popcount(in));
   }
   return nh;
@@ -168,12 +183,12 @@ std::size_t select_avx512(const std::array<double, D>& xi, double hi, double sup
 /// The hits of particle i among the candidate chunks (see the header comment).
 template <int D, class S, bool Sym, bool Periodic>
 std::size_t select_candidates(const std::array<S, D>& xi, S hi, S support, S tol, const ChunkList<D, S>& c,
-                              const Positions<D, S>& pos, std::uint32_t* kept, std::uint32_t* hit, S* r2) {
+                              const Positions<D, S>& pos, std::uint32_t* kept, const Hits<D, S>& out) {
 #if defined(__AVX512F__)
   if constexpr (std::is_same_v<S, double>)
-    return select_avx512<D, Sym, Periodic>(xi, hi, support, tol, c, pos, kept, hit, r2);
+    return select_avx512<D, Sym, Periodic>(xi, hi, support, tol, c, pos, kept, out);
 #endif
-  return select_portable<D, S, Sym, Periodic>(xi, hi, support, tol, c, pos, kept, hit, r2);
+  return select_portable<D, S, Sym, Periodic>(xi, hi, support, tol, c, pos, kept, out);
 }
 
 }  // namespace sph::detail

@@ -21,11 +21,39 @@
 //   void for_all_particles(S support, Query q, Make&& make, F&& f, Done&& done) const;
 //        the same walk with per-thread state ctx = make() (once per thread): f(ctx, i, j, rij, r2)
 //        for each neighbour of i, then done(ctx, i), all on one thread.
+//   template <class Make, class F>
+//   void for_all_spans(S support, Query q, Make&& make, F&& f) const;
+//        the same walk, handing over all of i's neighbours at once: f(ctx, span) with a
+//        NeighbourSpan (structure of arrays, in for_all's order), so that a loop over them can
+//        be vectorised. The span's arrays belong to the finder and last until f returns.
+#include <array>
+#include <cstddef>
+#include <cstdint>
+
+#include "sph/core/types.hpp"
+
 namespace sph {
 
 enum class Query {
   gather,     ///< |r_ij| < support * h_i
   symmetric,  ///< |r_ij| < support * max(h_i, h_j)
+};
+
+/// The neighbours of one particle i: for k < count, particle j[k] (periodic image included) at
+/// r_ij = (rij[0][k], ..., rij[D-1][k]) = r_i - r_j, with |r_ij|^2 = r2[k].
+template <int D, class S>
+struct NeighbourSpan {
+  Index i;
+  std::size_t count;
+  const std::uint32_t* j;
+  std::array<const S*, D> rij;
+  const S* r2;
+
+  Vec<D, S> r_ij(std::size_t k) const {
+    Vec<D, S> r;
+    for (int d = 0; d < D; ++d) r[d] = rij[d][k];
+    return r;
+  }
 };
 
 }  // namespace sph

@@ -31,7 +31,7 @@
 // particles (tree order), each with a precomputed bounding box; every particle of the group
 // then culls those chunks against its own sphere and tests the survivors' particles exactly,
 // eight at a time (tree/candidate_filter.hpp: AVX-512 when available, scalar otherwise), and
-// f is called for its hits in candidate order, which depends on the tree alone.
+// f receives its hits (a NeighbourSpan) in candidate order, which depends on the tree alone.
 #include <algorithm>
 #include <array>
 #include <bit>
@@ -244,9 +244,9 @@ class Octree {
   template <class F>
   void for_all(S support, Query q, F&& f) const {
     struct None {};
-    grouped_walk(
-        "for_all", support, q, [] { return None{}; },
-        [&f](None&, Index i, Index j, const Vec<D, S>& rij, S r2) { f(i, j, rij, r2); }, [](None&, Index) {});
+    grouped_walk("for_all", support, q, [] { return None{}; }, [&f](None&, const NeighbourSpan<D, S>& s) {
+      for (std::size_t k = 0; k < s.count; ++k) f(s.i, Index(s.j[k]), s.r_ij(k), s.r2[k]);
+    });
   }
 
   /// The walk of for_all with per-thread state and a close per particle: ctx = make() once per
@@ -256,7 +256,19 @@ class Octree {
   /// pair. f and done run inside an OpenMP region and must not throw.
   template <class Make, class F, class Done>
   void for_all_particles(S support, Query q, Make&& make, F&& f, Done&& done) const {
-    grouped_walk("for_all_particles", support, q, make, f, done);
+    grouped_walk("for_all_particles", support, q, make, [&](auto& ctx, const NeighbourSpan<D, S>& s) {
+      for (std::size_t k = 0; k < s.count; ++k) f(ctx, s.i, Index(s.j[k]), s.r_ij(k), s.r2[k]);
+      done(ctx, s.i);
+    });
+  }
+
+  /// The walk of for_all with per-thread state, all of a particle's neighbours at once:
+  /// ctx = make() once per thread, then for every particle i, on one thread, f(ctx, span) with
+  /// its neighbours in for_all's order (tree/neighbour_query.hpp). f runs inside an OpenMP
+  /// region and must not throw.
+  template <class Make, class F>
+  void for_all_spans(S support, Query q, Make&& make, F&& f) const {
+    grouped_walk("for_all_spans", support, q, make, f);
   }
 
   /// Compact neighbour lists for query q, in tree order of i and the order for_all visits;
@@ -283,12 +295,14 @@ class Octree {
           const std::size_t l1 = std::min(nl, (static_cast<std::size_t>(c) + 1) * per_item);
           for (std::size_t l = static_cast<std::size_t>(c) * per_item; l < l1; ++l)
             visit_group<decltype(sym)::value, decltype(periodic)::value>(
-                groups_[l], support, sc, [&](Index i, Index j, const Vec<D, S>& rij, S r2) {
-                  part.j.push_back(j);
-                  part.r2.push_back(r2);
-                  if (with_rij)
-                    for (int d = 0; d < D; ++d) part.rij.push_back(rij[d]);
-                  ++out.offsets[i + 1];
+                groups_[l], support, sc, [&](const NeighbourSpan<D, S>& s) {
+                  for (std::size_t k = 0; k < s.count; ++k) {
+                    part.j.push_back(s.j[k]);
+                    part.r2.push_back(s.r2[k]);
+                    if (with_rij)
+                      for (int d = 0; d < D; ++d) part.rij.push_back(s.rij[d][k]);
+                  }
+                  out.offsets[s.i + 1] += s.count;
                 });
         }
       }
@@ -311,11 +325,11 @@ class Octree {
 
  private:
   // Per-thread buffers of the grouped walk: the candidate chunks of one group (structure of
-  // arrays, see tree/candidate_filter.hpp) and the hits of one particle.
+  // arrays, see tree/candidate_filter.hpp) and the hits of one particle (j, r_ij, r^2).
   struct Scratch {
-    std::array<std::vector<S>, D> lo, hi, shift;
+    std::array<std::vector<S>, D> lo, hi, shift, rij;
     std::vector<S> reach, r2;
-    std::vector<std::uint32_t> chunk, kept, hit;
+    std::vector<std::uint32_t> chunk, kept, j;
     void clear() {
       for (int d = 0; d < D; ++d) {
         lo[d].clear();
@@ -328,9 +342,10 @@ class Octree {
     detail::ChunkList<D, S> list() {
       const std::size_t m = chunk.size();
       if (kept.size() < m + 16) kept.resize(2 * m + 16);
-      if (hit.size() < detail::chunk_size * m + 16) {
-        hit.resize(2 * detail::chunk_size * m + 16);
-        r2.resize(hit.size());
+      if (j.size() < detail::chunk_size * m + 16) {
+        j.resize(2 * detail::chunk_size * m + 16);
+        r2.resize(j.size());
+        for (int d = 0; d < D; ++d) rij[d].resize(j.size());
       }
       detail::ChunkList<D, S> c;
       for (int d = 0; d < D; ++d) {
@@ -342,6 +357,22 @@ class Octree {
       c.chunk = chunk.data();
       c.count = m;
       return c;
+    }
+    detail::Hits<D, S> hits() {
+      detail::Hits<D, S> h;
+      h.j = j.data();
+      for (int d = 0; d < D; ++d) h.rij[d] = rij[d].data();
+      h.r2 = r2.data();
+      return h;
+    }
+    NeighbourSpan<D, S> span(Index i, std::size_t count) const {
+      NeighbourSpan<D, S> s;
+      s.i = i;
+      s.count = count;
+      s.j = j.data();
+      for (int d = 0; d < D; ++d) s.rij[d] = rij[d].data();
+      s.r2 = r2.data();
+      return s;
     }
   };
 
@@ -592,9 +623,10 @@ class Octree {
     else g(F{}, F{});
   }
 
-  // for_all and for_all_particles: every query group in parallel, per-thread scratch and ctx.
-  template <class Make, class F, class Done>
-  void grouped_walk(const char* name, S support, Query q, Make&& make, F&& f, Done&& done) const {
+  // for_all, for_all_particles and for_all_spans: every query group in parallel, per-thread
+  // scratch and ctx, f(ctx, span) for each particle.
+  template <class Make, class F>
+  void grouped_walk(const char* name, S support, Query q, Make&& make, F&& f) const {
     check_support(support, name);
     check_reach(support * S(root_hmax()), name, "support * max h");
     dispatch(q, [&](auto sym, auto periodic) {
@@ -603,12 +635,11 @@ class Octree {
       {
         Scratch sc;
         auto ctx = make();
-        auto pair = [&](Index i, Index j, const Vec<D, S>& rij, S r2) { f(ctx, i, j, rij, r2); };
-        auto close = [&](Index i) { done(ctx, i); };
+        auto each = [&](const NeighbourSpan<D, S>& s) { f(ctx, s); };
 #pragma omp for schedule(dynamic, 2)
         for (long long g = 0; g < nl; ++g)
           visit_group<decltype(sym)::value, decltype(periodic)::value>(groups_[static_cast<std::size_t>(g)], support,
-                                                                       sc, pair, close);
+                                                                       sc, each);
       }
     });
   }
@@ -616,14 +647,9 @@ class Octree {
   // The grouped walk. One tree walk for the group node g (reach: the largest support * h in it,
   // or in the candidate node for the symmetric query) lists the chunks of 8 particles of every
   // candidate leaf with their image shift; each particle of the group then culls and tests them
-  // (tree/candidate_filter.hpp) and f is called for its hits in candidate order.
+  // (tree/candidate_filter.hpp), and f(span) receives its hits in candidate order.
   template <bool Sym, bool Periodic, class F>
   void visit_group(std::uint32_t g, S support, Scratch& sc, F&& f) const {
-    visit_group<Sym, Periodic>(g, support, sc, f, [](Index) {});
-  }
-  // ... and done(i) after the calls of each particle i.
-  template <bool Sym, bool Periodic, class F, class Done>
-  void visit_group(std::uint32_t g, S support, Scratch& sc, F&& f, Done&& done) const {
     constexpr std::uint32_t cs = detail::chunk_size;
     const Node& grp = nodes_[g];
     Vec<D, S> qlo, qhi;
@@ -660,21 +686,13 @@ class Octree {
     pos.h = h_.data();
     pos.n = n_;
     const S tol = tolerance(rmax);
+    const detail::Hits<D, S> hits = sc.hits();
     for (std::uint32_t i = grp.first; i < grp.first + grp.count; ++i) {
       std::array<S, D> xi;
       for (int d = 0; d < D; ++d) xi[d] = x_[d][i];
-      const std::size_t nh = detail::select_candidates<D, S, Sym, Periodic>(
-          xi, h_[i], support, tol, list, pos, sc.kept.data(), sc.hit.data(), sc.r2.data());
-      for (std::size_t q = 0; q < nh; ++q) {
-        const std::uint32_t p = sc.hit[q], k = p / cs, j = cs * list.chunk[k] + p % cs;
-        Vec<D, S> rij;
-        for (int d = 0; d < D; ++d) {
-          if constexpr (Periodic) rij[d] = (xi[d] - x_[d][j]) + list.shift[d][k];
-          else rij[d] = xi[d] - x_[d][j];
-        }
-        f(Index(i), Index(j), std::as_const(rij), sc.r2[q]);
-      }
-      done(Index(i));
+      const std::size_t nh = detail::select_candidates<D, S, Sym, Periodic>(xi, h_[i], support, tol, list, pos,
+                                                                             sc.kept.data(), hits);
+      f(std::as_const(sc).span(Index(i), nh));
     }
   }
 
