@@ -17,9 +17,9 @@
 //
 // Every (n, threads, neighbours) runs in a child process of its own (fork) so that its peak
 // memory is its own: bytes_per_particle = (peak resident set - resident set at the child's
-// start) / N, which counts the store, the octree, the engine's work arrays and its copy of the
-// last good state (Parameters::keep_last_good, on as in every run; --keep-last-good 0 shows the
-// figure without it). The parent never enters an
+// start) / N, which counts the store, the octree and the engine's work arrays; with
+// --keep-last-good 1 also the engine's in-memory copy of the last good state
+// (Parameters::keep_last_good, off by default as in the engine). The parent never enters an
 // OpenMP region, so the children start with a fresh thread pool.
 // The time of a step is its wall time; the figure is the median over --steps steps (the first
 // evaluation, in the constructor, is not counted). One JSON object per line on stdout with
@@ -31,6 +31,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -76,7 +77,7 @@ struct Config {
   double neighbours = 57;
   int steps = 5;
   std::uint64_t seed = 1;
-  bool keep_last_good = true;
+  bool keep_last_good = false;
 };
 
 double eta_for(double neighbours) { return 0.5 * std::cbrt(3 * neighbours / (4 * std::numbers::pi)); }
@@ -126,14 +127,18 @@ int measure(const Config& c) {
   // h adapts to the kernel-estimated density, so the lattice's eta gives a few per cent more or
   // fewer neighbours than asked: rescale eta by (asked / counted)^(1/3) until the count is
   // within 2 % (at most three set-ups; only the steps after the last one are timed).
+  // (counted per thread, without an array per particle, which would show in the peak memory)
   auto neighbours_of = [](const sph::Simulation<Scene>& s) {
-    const std::size_t n = s.particles().size();
-    std::vector<long long> count(n, 0);
-    s.finder().for_all(sph::CubicSpline<3, double>::support, sph::Query::gather,
-                       [&](std::size_t i, std::size_t, const auto&, double) { ++count[i]; });
-    double mean = 0;
-    for (long long k : count) mean += double(k);
-    return mean / double(n);
+    std::vector<long long> per_thread(1024, 0);
+    std::atomic<int> next{0};
+    s.finder().for_all_spans(
+        sph::CubicSpline<3, double>::support, sph::Query::gather, [&] { return next++; },
+        [&](int t, const sph::NeighbourSpan<3, double>& span) {
+          per_thread[static_cast<std::size_t>(t)] += static_cast<long long>(span.count);
+        });
+    long long total = 0;
+    for (long long k : per_thread) total += k;
+    return double(total) / double(s.particles().size());
   };
   double t0 = now();
   std::optional<sph::Simulation<Scene>> sim;
@@ -204,10 +209,10 @@ int main(int argc, char** argv) {
   app.add_option("--neighbours", neighbours, "mean neighbours within 2h on the lattice")
       ->delimiter(',')
       ->check(CLI::Range(8.0, 2000.0));
-  bool keep_last_good = true;
+  bool keep_last_good = sph::Parameters<Scene>{}.keep_last_good;
   app.add_option("--keep-last-good", keep_last_good,
                  "1: the engine keeps a copy of the last good state to return to on an instability (the "
-                 "default of every run); 0: without it (the memory it costs shows in bytes_per_particle)")
+                 "memory it costs shows in bytes_per_particle); 0: without it, the engine's default")
       ->capture_default_str();
   app.add_option("--seed", seed, "random seed of the jitter and velocities")->capture_default_str();
   try {

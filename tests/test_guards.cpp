@@ -36,9 +36,10 @@ bool bit_identical(const P& a, const P& b) {
 }
 
 /// Advance until the engine throws; return the message, after checking that the engine then
-/// holds exactly the state before the failing step.
+/// holds exactly the state before the failing step (the runs here ask for it: keep_last_good).
 template <class Sim>
 std::string run_until_failure(Sim& sim, int max_steps) {
+  REQUIRE(sim.parameters().keep_last_good);
   for (int s = 0; s < max_steps; ++s) {
     const auto before = sim.particles();
     const RunState state = sim.state();
@@ -78,6 +79,7 @@ Box<1> unit_periodic() {
 Parameters<Gas1> gas_params() {
   Parameters<Gas1> prm;
   prm.eos.gamma = 1.4;
+  prm.keep_last_good = true;
   return prm;
 }
 }  // namespace
@@ -108,6 +110,7 @@ TEST_CASE("non-positive density: the continuity equation under an expansion fast
   }
   Parameters<Cont> prm;
   prm.eos.gamma = 1.4;
+  prm.keep_last_good = true;
   Simulation<Cont> sim(p, prm, Box<1>{Vec<1>(-100.0), Vec<1>(100.0), {false}});
   const std::string w = run_until_failure(sim, 100);
   INFO(w);
@@ -139,6 +142,7 @@ TEST_CASE("a particle leaving the box along an open axis is caught after the dri
   p.v(0, 19) = 100;  // runs out through x = 1 within a step
   Parameters<Open> prm;
   prm.eos.gamma = 1.4;
+  prm.keep_last_good = true;
   Simulation<Open> sim(p, prm, Box<1>{});
   const std::string w = run_until_failure(sim, 5);
   INFO(w);

@@ -17,7 +17,7 @@ using Adiabatic3 = sph::Particles<3>;
 constexpr sph::Fields isothermal{.energy = false};
 using Isothermal1 = sph::Particles<1, double, isothermal>;
 constexpr sph::Fields everything{.energy = true, .xsph = true, .continuity = true, .alpha = true,
-                                 .velocity_gradients = true};
+                                 .velocity_gradients = true, .alpha_rate = true};
 using Full2f = sph::Particles<2, float, everything>;
 
 template <class P>

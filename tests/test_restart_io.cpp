@@ -20,7 +20,7 @@
 
 namespace {
 
-constexpr sph::Fields evolving{.energy = true, .alpha = true};
+constexpr sph::Fields evolving{.energy = true, .alpha = true, .alpha_rate = true};
 using Store = sph::Particles<2, double, evolving>;
 
 /// The bytes of every RunState member, in for_each_member order (a member added later is
@@ -115,7 +115,7 @@ Store initial_oscillators() {
 
 TEST_CASE("a restart snapshot holds every field and the run state bit for bit", "[io][restart]") {
   constexpr sph::Fields all{.energy = true, .xsph = true, .continuity = true, .alpha = true,
-                            .velocity_gradients = true};
+                            .velocity_gradients = true, .alpha_rate = true};
   using P = sph::Particles<3, double, all>;
   sph::test::TempDir dir("restart-bits");
   const P p = sph::test::random_store<P>(777, 5);

@@ -18,7 +18,7 @@
 namespace {
 
 constexpr sph::Fields everything{.energy = true, .xsph = true, .continuity = true, .alpha = true,
-                                 .velocity_gradients = true};
+                                 .velocity_gradients = true, .alpha_rate = true};
 constexpr sph::Fields isothermal{.energy = false};
 
 template <class P>

@@ -26,7 +26,7 @@ constexpr double eta = 1.2, gamma_ad = 5.0 / 3.0;
 
 template <int D>
 void write_lattice(const std::filesystem::path& file, int n, bool compress) {
-  constexpr sph::Fields F{.energy = true, .alpha = true, .velocity_gradients = true};
+  constexpr sph::Fields F{.energy = true, .alpha = true, .velocity_gradients = true, .alpha_rate = true};
   std::size_t count = 1;
   for (int d = 0; d < D; ++d) count *= static_cast<std::size_t>(n);
   sph::Particles<D, double, F> p(count);

@@ -13,6 +13,7 @@
 
 #include "sph/core/box.hpp"
 #include "sph/core/errors.hpp"
+#include "sph/core/page_allocator.hpp"
 #include "sph/integrate/guards.hpp"
 #include "sph/integrate/leapfrog.hpp"
 #include "sph/integrate/state.hpp"
@@ -39,8 +40,10 @@ struct Parameters {
   SwitchParams<S> switches{};
   TimestepParams<S> time{};
   /// Keep a copy of the state before each step; on an instability the engine returns to it
-  /// (particles() and state() are then the last good step) before rethrowing.
-  bool keep_last_good = true;
+  /// (particles() and state() are then the last good step) before rethrowing. Off by default:
+  /// the copy is a second particle store (as much memory again), and what a failed run must
+  /// leave intact is its last snapshot on disk, which the writer never touches after the fact.
+  bool keep_last_good = false;
 
   void validate() const {
     eos.validate();
@@ -73,10 +76,8 @@ class Simulation {
       : p_(std::move(particles)), prm_(prm), box_(box) {
     validate_setup();
     const SerialBelow serial(p_.size());
-    if constexpr (F.alpha) {
-      std::fill(p_.alpha.begin(), p_.alpha.end(), prm_.switches.alpha_initial);
-      std::fill(p_.dalpha.begin(), p_.dalpha.end(), S(0));
-    }
+    if constexpr (F.alpha) std::fill(p_.alpha.begin(), p_.alpha.end(), prm_.switches.alpha_initial);
+    if constexpr (F.alpha_rate) std::fill(p_.dalpha.begin(), p_.dalpha.end(), S(0));
     if constexpr (F.velocity_gradients) {
       std::fill(p_.divv.begin(), p_.divv.end(), S(0));
       std::fill(p_.curlv.begin(), p_.curlv.end(), S(0));
@@ -177,18 +178,22 @@ class Simulation {
       half_.save(p_);
       kick<rate_alpha>(p_, S(0.5) * dt);  // predicted v*, u*, alpha*, rho* at the end of the step
       if constexpr (cullen_dehnen) {
-        divv_prev_ = p_.divv;
-        alpha_prev_ = p_.alpha;
+        divv_prev_.assign(p_.divv.begin(), p_.divv.end());
+        alpha_prev_.assign(p_.alpha.begin(), p_.alpha.end());
       }
       evaluate(dt, false);
       for (int c = 0;; ++c) {
         const bool check = c < prm_.time.max_corrections && prm_.time.velocity_tolerance > S(0);
-        if (check) v_star_ = p_.v;
-        half_.kick_from(p_, S(0.5) * dt);
-        if (!check || !velocity_changed()) break;
+        if (!check) {
+          half_.kick_from(p_, S(0.5) * dt);
+          break;
+        }
+        if (!half_.kick_from(p_, S(0.5) * dt, prm_.time.velocity_tolerance, vsig_)) break;
         ++state_corrections_;
         evaluate(dt, false);  // the forces again, with the corrected v, u, alpha, rho
       }
+      release(divv_prev_);  // needed by the evaluations of this step only
+      release(alpha_prev_);
       finish();
       ++state_.step;
       state_.time = landing ? t_land : state_.time + double(dt);
@@ -205,17 +210,6 @@ class Simulation {
       throw;
     }
     return dt;
-  }
-
-  /// Did the final kick move any velocity by more than velocity_tolerance * v_sig from the
-  /// prediction the forces used? (Serial maximum: deterministic.)
-  bool velocity_changed() const {
-    const S tol = prm_.time.velocity_tolerance;
-    for (std::size_t i = 0; i < p_.size(); ++i) {
-      const auto c = static_cast<Eigen::Index>(i);
-      if ((p_.v.col(c) - v_star_.col(c)).norm() > tol * vsig_[i]) return true;
-    }
-    return false;
   }
 
   /// Density (+ h), EOS, switches and forces of the current positions and predicted velocities.
@@ -297,8 +291,8 @@ class Simulation {
   Box<D, S> box_;
   RunState state_{};
   Finder finder_{};
-  std::vector<S> vsig_, divv_prev_, alpha_prev_;
-  VecArray<D, S> v_star_;
+  std::vector<S> vsig_;
+  WorkVector<S> divv_prev_, alpha_prev_;  // Cullen-Dehnen: div v and alpha before the step
   std::int64_t state_corrections_ = 0;
   HalfStep<rate_alpha, P> half_{};
   P backup_{};

@@ -43,7 +43,7 @@ class Particles {
   [[no_unique_address]] Optional<F.xsph, Vectors> vxsph;     ///< XSPH drift velocity
   [[no_unique_address]] Optional<F.continuity, Scalars> drho;  ///< d rho/dt
   [[no_unique_address]] Optional<F.alpha, Scalars> alpha;    ///< viscosity alpha_i
-  [[no_unique_address]] Optional<F.alpha, Scalars> dalpha;   ///< d alpha/dt
+  [[no_unique_address]] Optional<F.alpha_rate, Scalars> dalpha;  ///< d alpha/dt
   [[no_unique_address]] Optional<F.velocity_gradients, Scalars> divv;   ///< div v
   [[no_unique_address]] Optional<F.velocity_gradients, Scalars> curlv;  ///< |curl v|
 
@@ -83,10 +83,8 @@ class Particles {
     }
     if constexpr (F.xsph) f("vxsph", s.vxsph...);
     if constexpr (F.continuity) f("drho", s.drho...);
-    if constexpr (F.alpha) {
-      f("alpha", s.alpha...);
-      f("dalpha", s.dalpha...);
-    }
+    if constexpr (F.alpha) f("alpha", s.alpha...);
+    if constexpr (F.alpha_rate) f("dalpha", s.dalpha...);
     if constexpr (F.velocity_gradients) {
       f("divv", s.divv...);
       f("curlv", s.curlv...);
@@ -125,7 +123,9 @@ class Particles {
   }
 
   /// Reorder every field: particle k of the result is particle perm[k] of the input.
-  /// perm must be a permutation of 0..N-1 (checked).
+  /// perm must be a permutation of 0..N-1 (checked). In place, along the cycles of perm, all
+  /// fields of a particle moved together: no copy of a field is made, so the peak memory is the
+  /// store's own (and one walk along each cycle serves every field).
   void permute(const std::vector<std::size_t>& perm) {
     const std::size_t n = size();
     if (perm.size() != n)
@@ -138,7 +138,19 @@ class Particles {
                                  " is out of range or repeated"));
       seen[perm[k]] = 1;
     }
-    for_each_field([&](std::string_view, auto& fld) { permute_field(fld, perm); });
+    // seen[k] = 1 for every k now; it marks the particles still to be moved.
+    Particles first(1);
+    for (std::size_t k0 = 0; k0 < n; ++k0) {
+      if (!seen[k0] || perm[k0] == k0) continue;
+      zip_fields([&](std::string_view, auto& r, const auto& f) { copy_element(r, 0, f, k0); }, first, *this);
+      std::size_t k = k0;
+      for (std::size_t next = perm[k]; next != k0; k = next, next = perm[k]) {
+        for_each_field([&](std::string_view, auto& f) { copy_element(f, k, f, next); });
+        seen[k] = 0;
+      }
+      zip_fields([&](std::string_view, auto& f, const auto& r) { copy_element(f, k, r, 0); }, *this, first);
+      seen[k] = 0;
+    }
   }
 
   /// Refuse a particle set that cannot be simulated: sizes that disagree, a non-finite
@@ -180,7 +192,8 @@ class Particles {
     if constexpr (F.energy) b += 2 * sizeof(S);
     if constexpr (F.xsph) b += D * sizeof(S);
     if constexpr (F.continuity) b += sizeof(S);
-    if constexpr (F.alpha) b += 2 * sizeof(S);
+    if constexpr (F.alpha) b += sizeof(S);
+    if constexpr (F.alpha_rate) b += sizeof(S);
     if constexpr (F.velocity_gradients) b += 2 * sizeof(S);
     return b;
   }
@@ -199,16 +212,11 @@ class Particles {
   }
 
   template <class T>
-  static void permute_field(std::vector<T>& f, const std::vector<std::size_t>& perm) {
-    std::vector<T> out(f.size());
-    for (std::size_t k = 0; k < perm.size(); ++k) out[k] = f[perm[k]];
-    f.swap(out);
+  static void copy_element(std::vector<T>& d, std::size_t a, const std::vector<T>& src, std::size_t b) {
+    d[a] = src[b];
   }
-  static void permute_field(Vectors& f, const std::vector<std::size_t>& perm) {
-    Vectors out(D, f.cols());
-    for (std::size_t k = 0; k < perm.size(); ++k)
-      out.col(static_cast<Eigen::Index>(k)) = f.col(static_cast<Eigen::Index>(perm[k]));
-    f.swap(out);
+  static void copy_element(Vectors& d, std::size_t a, const Vectors& src, std::size_t b) {
+    d.col(static_cast<Eigen::Index>(a)) = src.col(static_cast<Eigen::Index>(b));
   }
 
   template <class T>

@@ -61,10 +61,8 @@ void check_state(const P& p, std::int64_t step, double time) {
     if constexpr (F.energy) finite("energy rate du", p.du[i]);
     if constexpr (F.xsph) vec("XSPH velocity vxsph", p.vxsph);
     if constexpr (F.continuity) finite("density rate drho", p.drho[i]);
-    if constexpr (F.alpha) {
-      finite("viscosity alpha", p.alpha[i]);
-      finite("viscosity rate dalpha", p.dalpha[i]);
-    }
+    if constexpr (F.alpha) finite("viscosity alpha", p.alpha[i]);
+    if constexpr (F.alpha_rate) finite("viscosity rate dalpha", p.dalpha[i]);
     if constexpr (F.velocity_gradients) {
       finite("div v", p.divv[i]);
       finite("|curl v|", p.curlv[i]);

@@ -20,7 +20,7 @@ namespace sph {
 template <bool RateAlpha, class P>
 void kick(P& p, typename P::Scalar dt) {
   constexpr Fields F = P::fields;
-  static_assert(!RateAlpha || F.alpha, "alpha is not stored");
+  static_assert(!RateAlpha || (F.alpha && F.alpha_rate), "alpha or its rate is not stored");
   p.v += dt * p.a;
   const std::size_t n = p.size();
   for (std::size_t i = 0; i < n; ++i) {
@@ -59,8 +59,26 @@ struct HalfStep {
   }
   /// q = q_half + dt dq/dt.
   void kick_from(P& p, S dt) const {
-    constexpr Fields F = P::fields;
     p.v = v + dt * p.a;
+    kick_scalars(p, dt);
+  }
+  /// The same, and whether the kick moved any velocity from the one the forces used (the
+  /// prediction in p.v before the call) by more than tol v_sig,i: |v_i^new - v_i^*| > tol vsig[i].
+  bool kick_from(P& p, S dt, S tol, const std::vector<S>& vsig) const {
+    bool moved = false;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const auto c = static_cast<Eigen::Index>(i);
+      const Vec<P::dim, S> vn = v.col(c) + dt * p.a.col(c);
+      moved = moved || (vn - p.v.col(c)).norm() > tol * vsig[i];
+      p.v.col(c) = vn;
+    }
+    kick_scalars(p, dt);
+    return moved;
+  }
+
+ private:
+  void kick_scalars(P& p, S dt) const {
+    constexpr Fields F = P::fields;
     for (std::size_t i = 0; i < p.size(); ++i) {
       if constexpr (F.energy) p.u[i] = u[i] + dt * p.du[i];
       if constexpr (RateAlpha) p.alpha[i] = alpha[i] + dt * p.dalpha[i];

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "sph/core/fields.hpp"
+#include "sph/core/page_allocator.hpp"
 #include "sph/core/types.hpp"
 #include "sph/kernels/kernel.hpp"
 #include "sph/physics/conductivity.hpp"
@@ -36,13 +37,13 @@ struct ForceParams {
   XsphParams<S> xsph{};
 };
 
-/// Per-particle factors of the force loop, computed once per evaluation instead of per pair.
+/// Per-particle factors of the force loop, computed once per evaluation instead of per pair
+/// (work arrays: their memory goes back to the system when the scratch is destroyed).
 template <class S>
 struct ForceScratch {
-  std::vector<S> hinv;    ///< 1/h_i
-  std::vector<S> dwnorm;  ///< sigma / h_i^(D+1): dW/dr(r, h_i) = dwnorm_i f'(r/h_i)
-  std::vector<S> P;       ///< p_i/(Omega_i rho_i^2)
-  std::vector<S> bal;     ///< Balsara f_i (when used)
+  WorkVector<S> hinv;  ///< 1/h_i (dW/dr(r, h_i) = sigma hinv_i^(D+1) f'(r hinv_i))
+  WorkVector<S> P;     ///< p_i/(Omega_i rho_i^2)
+  WorkVector<S> bal;   ///< Balsara f_i (when used)
 };
 
 template <class Kernel, Physics Ph, class P, class Finder>
@@ -62,7 +63,6 @@ void compute_forces(P& p, const Finder& finder, const ForceParams<typename P::Sc
   const auto nn = static_cast<long long>(n);
   vsig.resize(n);
   sc.hinv.resize(n);
-  sc.dwnorm.resize(n);
   sc.P.resize(n);
   if constexpr (balsara) sc.bal.resize(n);
 #pragma omp parallel for schedule(static) if (n >= min_parallel_particles)
@@ -70,7 +70,6 @@ void compute_forces(P& p, const Finder& finder, const ForceParams<typename P::Sc
     const auto i = static_cast<std::size_t>(ii);
     const S hinv = S(1) / p.h[i];
     sc.hinv[i] = hinv;
-    sc.dwnorm[i] = Kernel::sigma * ipow_dim<D>(hinv) * hinv;
     sc.P[i] = pressure_over_rho2(p.p[i], p.rho[i], p.omega[i]);
     if constexpr (balsara) sc.bal[i] = balsara_factor(p.divv[i], p.curlv[i], p.cs[i], p.h[i]);
   }
@@ -79,7 +78,6 @@ void compute_forces(P& p, const Finder& finder, const ForceParams<typename P::Sc
   // Plain pointers for the loop over a particle's neighbours, which the compiler vectorises
   // (gathering j's fields): v is D x N column-major, so v_j[d] = v[D j + d].
   const S* hinv = sc.hinv.data();
-  const S* dwn = sc.dwnorm.data();
   const S* Pp = sc.P.data();
   const S* bal = balsara ? sc.bal.data() : nullptr;
   const S* v = p.v.data();
@@ -97,7 +95,8 @@ void compute_forces(P& p, const Finder& finder, const ForceParams<typename P::Sc
   // whatever the thread), so a, du and v_sig do not depend on the thread count.
   finder.for_all_spans(Kernel::support, Query::symmetric, [] { return 0; }, [&](int&, const NeighbourSpan<D, S>& s) {
     const Index i = s.i;
-    const S hinv_i = hinv[i], dwn_i = dwn[i], P_i = Pp[i], rho_i = rho[i], c_i = cs[i], h_i = h[i];
+    const auto dwnorm = [](S hinv) { return Kernel::sigma * ipow_dim<Kernel::dim>(hinv) * hinv; };  // dW/dr = dwnorm f'(q)
+    const S hinv_i = hinv[i], dwn_i = dwnorm(hinv_i), P_i = Pp[i], rho_i = rho[i], c_i = cs[i], h_i = h[i];
     const S alpha_i = per_particle_alpha ? alpha[i] : S(0), bal_i = balsara ? bal[i] : S(0);
     const S u_i = Ph.conductivity ? u[i] : S(0), p_i = Ph.conductivity ? pr[i] : S(0);
     S vi[D];
@@ -118,7 +117,7 @@ void compute_forces(P& p, const Finder& finder, const ForceParams<typename P::Sc
         vij[d] = vi[d] - v[D * j + static_cast<std::size_t>(d)];
         w += vij[d] * rhat[d];
       }
-      const S dWi = dwn_i * shape::df(r * hinv_i), dWj = dwn[j] * shape::df(r * hinv[j]);
+      const S dWi = dwn_i * shape::df(r * hinv_i), dWj = dwnorm(hinv[j]) * shape::df(r * hinv[j]);
       const S mj = m[j], Pj = Pp[j];
       S coeff = pressure_force(mj, P_i, Pj, dWi, dWj);
       S du = 0;

@@ -50,6 +50,7 @@ constexpr Fields fields_for(const Physics& ph, bool energy) {
   f.continuity = ph.density == DensityMethod::continuity;
   f.alpha = ph.evolves_alpha();
   f.velocity_gradients = ph.needs_velocity_gradients();
+  f.alpha_rate = ph.viscosity && ph.viscosity_switch == ViscositySwitch::morris_monaghan;
   return f;
 }
 

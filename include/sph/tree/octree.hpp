@@ -45,6 +45,7 @@
 
 #include "sph/core/box.hpp"
 #include "sph/core/errors.hpp"
+#include "sph/core/page_allocator.hpp"
 #include "sph/core/types.hpp"
 #include "sph/tree/candidate_filter.hpp"
 #include "sph/tree/neighbour_lists.hpp"
@@ -159,6 +160,10 @@ class Octree {
     leaf_count_ = 0;
     for (std::uint32_t k = 0; k < nodes_.size(); ++k) leaf_count_ += is_leaf(k);
     make_groups();
+    // The keys are needed by the build alone: give their memory back (2 x 16 bytes a particle)
+    // rather than keep it for the next build, so that it is not held during the walks.
+    release(keys_);
+    release(tmp_);
     const auto t4 = clock::now();
     const auto sec = [](auto a, auto b) { return std::chrono::duration<double>(b - a).count(); };
     timings_ = {sec(t0, t1), sec(t1, t2), sec(t2, t3), sec(t3, t4)};
@@ -207,8 +212,8 @@ class Octree {
     for (int d = 0; d < D; ++d) b += (chunk_lo_[d].capacity() + chunk_hi_[d].capacity()) * sizeof(float);
     return b;
   }
-  /// Everything the object holds: the tree, its sorted copies of x and h (the candidate loops
-  /// read these) and the key buffers kept between builds.
+  /// Everything the object holds: the tree and its sorted copies of x and h (the candidate loops
+  /// read these); the key buffers of a build are released at its end.
   std::size_t bytes_total() const {
     std::size_t b = bytes_of_tree() + h_.capacity() * sizeof(S) +
                     (keys_.capacity() + tmp_.capacity()) * sizeof(KeyIndex);
@@ -747,7 +752,7 @@ class Octree {
   std::vector<std::uint32_t> groups_;
   std::array<std::vector<float>, D> chunk_lo_, chunk_hi_;  // per chunk of 8 particles
   std::vector<float> chunk_hmax_;
-  std::vector<KeyIndex> keys_, tmp_;
+  WorkVector<KeyIndex> keys_, tmp_;
   BuildTimings timings_;
 };
 

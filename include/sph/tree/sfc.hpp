@@ -134,7 +134,8 @@ struct KeyIndex {
 /// record is skipped. Above 2^18 records each pass runs in parallel (OpenMP): every thread
 /// counts and then scatters its own contiguous block, at offsets ordered by (digit, block), so
 /// the result is the same stable order for any thread count. `tmp` is scratch.
-inline void radix_sort(std::vector<KeyIndex>& a, std::vector<KeyIndex>& tmp, int key_bits = 64) {
+template <class Vector>
+void radix_sort(Vector& a, Vector& tmp, int key_bits = 64) {
   constexpr int radix = 11;
   constexpr std::size_t buckets = std::size_t(1) << radix;
   const std::size_t n = a.size();
