@@ -527,6 +527,56 @@ TEST_CASE("for_all calls for each particle do not depend on the thread count", "
 #endif
 }
 
+TEST_CASE("for_all_spans: each particle once, its neighbours those of the brute force, in for_all's order", "[octree]") {
+  // Periodic and open, gather and symmetric: the span of i holds exactly the (j, r_ij, r^2) the
+  // brute force finds (as a sorted set) and the octree's for_all visits (in its order).
+  for (const bool periodic : {true, false}) {
+    const auto box = unit_box<3>(periodic);
+    auto p = make_set<3>(Set::plummer, 3000, box, Hs::spread10, 50.0, 77);
+    sph::Octree<3> tree;
+    tree.build(p, box);
+    sph::BruteForce<3> bf;
+    bf.build(p, box);
+    using Hit = std::tuple<Index, double, double, double, double>;  // j, r_ij, r^2
+    for (const Query q : {Query::gather, Query::symmetric}) {
+      const auto spans = [&](const auto& finder) {
+        std::vector<std::vector<Hit>> out(p.size());
+        std::vector<int> seen(p.size(), 0);
+        finder.for_all_spans(support, q, [] { return 0; }, [&](int&, const sph::NeighbourSpan<3, double>& s) {
+          ++seen[s.i];
+          for (std::size_t k = 0; k < s.count; ++k)
+            out[s.i].emplace_back(Index(s.j[k]), s.rij[0][k], s.rij[1][k], s.rij[2][k], s.r2[k]);
+        });
+        for (int c : seen) REQUIRE(c == 1);
+        return out;
+      };
+      const auto ours = spans(tree), oracle = spans(bf);
+      std::vector<std::vector<Hit>> walked(p.size());
+      tree.for_all(support, q, [&](Index i, Index j, const sph::Vec<3>& rij, double r2) {
+        walked[i].emplace_back(j, rij[0], rij[1], rij[2], r2);
+      });
+      std::size_t pairs = 0;
+      for (std::size_t i = 0; i < p.size(); ++i) {
+        REQUIRE(ours[i] == walked[i]);
+        auto a = ours[i], b = oracle[i];
+        std::sort(a.begin(), a.end());
+        std::sort(b.begin(), b.end());
+        REQUIRE(a.size() == b.size());
+        for (std::size_t k = 0; k < a.size(); ++k) {
+          REQUIRE(std::get<0>(a[k]) == std::get<0>(b[k]));
+          for (int c = 1; c <= 4; ++c) {
+            const double x = c == 1 ? std::get<1>(a[k]) : c == 2 ? std::get<2>(a[k]) : c == 3 ? std::get<3>(a[k]) : std::get<4>(a[k]);
+            const double y = c == 1 ? std::get<1>(b[k]) : c == 2 ? std::get<2>(b[k]) : c == 3 ? std::get<3>(b[k]) : std::get<4>(b[k]);
+            REQUIRE(x == Approx(y).margin(1e-14));
+          }
+        }
+        pairs += a.size();
+      }
+      CHECK(pairs > 40 * p.size());
+    }
+  }
+}
+
 TEST_CASE("bad input is refused with the particle and the coordinate named", "[octree]") {
   const auto box = unit_box<3>(false);
   sph::Octree<3> tree;

@@ -3,6 +3,9 @@
 // bad input refused with the particle and the field named.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <random>
+
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -63,6 +66,41 @@ TEST_CASE("a scene stores only the fields it asks for", "[particles]") {
   b.for_each_field([&](std::string_view, auto&) { ++n_full; });
   CHECK(n_iso == 10);
   CHECK(n_full == 10 + 2 + 1 + 1 + 2 + 2);
+}
+
+TEST_CASE("permute in place = the out-of-place definition, for a random permutation", "[particles]") {
+  // q_k = p_perm[k] for every field, whatever the cycles (long, short, fixed points).
+  const std::size_t n = 2000;
+  auto p = lattice<Full2f>(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    p.u[i] = float(i) * 0.5f;
+    p.alpha[i] = float(i) + 0.25f;
+    p.dalpha[i] = -float(i);
+    p.vxsph(0, static_cast<Eigen::Index>(i)) = float(3 * i);
+    p.vxsph(1, static_cast<Eigen::Index>(i)) = float(5 * i);
+  }
+  std::vector<std::size_t> perm(n);
+  for (std::size_t k = 0; k < n; ++k) perm[k] = k;
+  std::mt19937 rng(5);
+  std::shuffle(perm.begin(), perm.begin() + 1500, rng);  // the last 500 stay where they are
+  auto q = p;
+  q.permute(perm);
+  std::size_t fields = 0;
+  Full2f::zip_fields(
+      [&](std::string_view name, const auto& out, const auto& in) {
+        ++fields;
+        for (std::size_t k = 0; k < n; ++k) {
+          if constexpr (requires { out.col(0); }) {
+            INFO(name << " " << k);
+            REQUIRE(out.col(static_cast<Eigen::Index>(k)) == in.col(static_cast<Eigen::Index>(perm[k])));
+          } else {
+            INFO(name << " " << k);
+            REQUIRE(out[k] == in[perm[k]]);
+          }
+        }
+      },
+      q, p);
+  CHECK(fields == 18);
 }
 
 TEST_CASE("resize, append and permute act on every field", "[particles]") {

@@ -7,6 +7,7 @@
 //   -> next CFL step -> guards.
 // A restart (constructor with a RunState) takes every field as saved and continues bit-identically
 // to an uninterrupted run, provided the store is handed back in the order it was saved.
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -181,7 +182,7 @@ class Simulation {
         divv_prev_.assign(p_.divv.begin(), p_.divv.end());
         alpha_prev_.assign(p_.alpha.begin(), p_.alpha.end());
       }
-      evaluate(dt, false);
+      evaluate(dt, false, true);
       for (int c = 0;; ++c) {
         const bool check = c < prm_.time.max_corrections && prm_.time.velocity_tolerance > S(0);
         if (!check) {
@@ -213,15 +214,16 @@ class Simulation {
   }
 
   /// Density (+ h), EOS, switches and forces of the current positions and predicted velocities.
-  void evaluate(S dt, bool initial) {
-    density_pass(initial);
+  /// first_of_step: the positions are new (not a correction), so h may be predicted.
+  void evaluate(S dt, bool initial, bool first_of_step = false) {
+    density_pass(initial, first_of_step ? dt : S(0));
     finder_.refit_h(p_.h);
     apply_eos(prm_.eos, p_);
     update_switches(dt, initial);
     compute_forces<Kernel, Ph>(p_, finder_, prm_.force, vsig_);
   }
 
-  void density_pass(bool initial) {
+  void density_pass(bool initial, S predict_dt) {
     constexpr bool continuity = Ph.density == DensityMethod::continuity;
     constexpr bool gradients = F.velocity_gradients || F.continuity;
     auto rates = [this](Index i, const auto& cache, S h) {
@@ -237,7 +239,16 @@ class Simulation {
       }
     };
     if (Ph.adaptive_h && (!continuity || initial)) {
-      solve_density_h<Kernel>(p_, finder_, prm_.h, rates);
+      // Start h from the continuity equation's prediction over the step, dh/dt = h (div v)/D
+      // with div v of the step before (when stored): one Newton iteration fewer than from h.
+      solve_density_h<Kernel>(p_, finder_, prm_.h, rates, [&](Index i) {
+        if constexpr (F.velocity_gradients) {
+          const S f = S(1) + predict_dt * p_.divv[i] / S(D);
+          return p_.h[i] * std::clamp(f, S(0.8), S(1.25));
+        } else {
+          return p_.h[i];
+        }
+      });
       return;
     }
     if (continuity && !initial) {

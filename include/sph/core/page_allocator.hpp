@@ -1,7 +1,7 @@
 #pragma once
 // An allocator for the large work arrays that live for one phase of a step only (the octree's
 // sort keys, the force loop's per-particle factors, the switch's previous div v): a block of at
-// least 1 MiB is mapped from the operating system and unmapped when it is freed, so its memory
+// least 64 KiB is mapped from the operating system and unmapped when it is freed, so its memory
 // leaves the process at once. From the C library's heap it would not: glibc raises its mmap
 // threshold after the first large free, later blocks come from the heap, and a freed block the
 // next phase's arrays do not fit into stays resident, so the resident set grows step by step
@@ -22,7 +22,7 @@ namespace sph {
 template <class T>
 struct PageAllocator {
   using value_type = T;
-  static constexpr std::size_t mapped_bytes = std::size_t(1) << 20;  ///< blocks from this size are mapped
+  static constexpr std::size_t mapped_bytes = std::size_t(1) << 16;  ///< blocks from this size are mapped
 
   PageAllocator() = default;
   template <class U>

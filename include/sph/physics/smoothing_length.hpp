@@ -191,16 +191,16 @@ struct FirstFailure {
 
 namespace detail {
 /// Newton-Raphson with bisection for particle i over its neighbour cache (gathered within
-/// `radius`; refilled by a walk of its own if h grows past it). On success sets h_i, rho_i,
-/// Omega_i and returns true; otherwise records the failure.
+/// `radius`; refilled by a walk of its own if h grows past it), starting from h_start > 0. On
+/// success sets h_i, rho_i, Omega_i and returns true; otherwise records the failure.
 template <class Kernel, class P, class Finder, class Cache>
 bool solve_one_h(P& p, const Finder& finder, const SmoothingLengthParams<typename P::Scalar>& prm, Index i,
-                 Cache& cache, typename P::Scalar radius, FirstFailure& fail) {
+                 Cache& cache, typename P::Scalar radius, typename P::Scalar h_start, FirstFailure& fail) {
   using S = typename P::Scalar;
   constexpr int D = P::dim;
   constexpr S support = Kernel::support;
   const S mi = p.m[i];
-  S h = p.h[i];
+  S h = h_start;
   S lo = 0, hi = std::numeric_limits<S>::infinity();
   DensitySum<Kernel, S> sum;
   int it = 0;
@@ -252,9 +252,14 @@ bool solve_one_h(P& p, const Finder& finder, const SmoothingLengthParams<typenam
 /// gather), into a cache per thread, and i is solved on that thread. A
 /// particle whose h outgrows the cache gathers its neighbours again by a walk of its own. Each
 /// i's result depends only on its neighbours in the finder's fixed order, not on the thread.
-template <class Kernel, class P, class Finder, class Then>
+///
+/// start(i) gives the first h of particle i's iteration (any positive value; the finder's
+/// gather radius stays margin * support * p.h[i], the h it was built with). A good guess saves
+/// an iteration: the engine passes h_i (1 + dt (div v)_i / D), the change of h that the
+/// continuity equation predicts over the step.
+template <class Kernel, class P, class Finder, class Then, class Start>
 void solve_density_h(P& p, const Finder& finder, const SmoothingLengthParams<typename P::Scalar>& prm,
-                     Then&& then) {
+                     Then&& then, Start&& start) {
   using S = typename P::Scalar;
   constexpr int D = P::dim;
   using Cache = NeighbourCache<D, S>;
@@ -264,10 +269,19 @@ void solve_density_h(P& p, const Finder& finder, const SmoothingLengthParams<typ
                        [&](Cache& cache, const NeighbourSpan<D, S>& s) {
                          const Index i = s.i;
                          cache.assign(s, p.m.data());
-                         if (detail::solve_one_h<Kernel>(p, finder, prm, i, cache, margin_support * p.h[i], fail))
+                         const S h0 = start(i);
+                         if (detail::solve_one_h<Kernel>(p, finder, prm, i, cache, margin_support * p.h[i], h0,
+                                                         fail))
                            then(i, cache, p.h[i]);
                        });
   if (fail.index >= 0) throw InstabilityError(fail.what);
+}
+
+/// The same, starting every particle from its stored h.
+template <class Kernel, class P, class Finder, class Then>
+void solve_density_h(P& p, const Finder& finder, const SmoothingLengthParams<typename P::Scalar>& prm,
+                     Then&& then) {
+  solve_density_h<Kernel>(p, finder, prm, then, [&p](Index i) { return p.h[i]; });
 }
 
 /// The same neighbour pass with h_i given (fixed h, or h from a density evolved by the

@@ -111,6 +111,7 @@ std::size_t select_avx512(const std::array<double, D>& xi, double hi, double sup
   const __m512d reach2 = _mm512_set1_pd(rt * rt), ri2 = _mm512_set1_pd(ri * ri);
   const __m512d hiv = _mm512_set1_pd(hi), sup = _mm512_set1_pd(support);
   const __m512i lane = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+  const __m512i lane64 = _mm512_setr_epi64(0, 1, 2, 3, 4, 5, 6, 7);
   // Local copies of the array pointers: the integer vector stores below may alias anything, so
   // pointers read through c or pos would be reloaded after every store.
   const double *lo[D], *hi_[D], *sh[D], *x[D];
@@ -169,11 +170,18 @@ std::size_t select_avx512(const std::array<double, D>& xi, double hi, double sup
     } else {
       in = _mm512_mask_cmp_pd_mask(live, acc, ri2, _CMP_LT_OQ);
     }
-    // Unconditional stores: a branch on `in` would be mispredicted about half the time.
-    const __m512i j = _mm512_add_epi32(lane, _mm512_set1_epi32(static_cast<int>(base)));
-    _mm512_storeu_pd(r2 + nh, _mm512_maskz_compress_pd(in, acc));
-    for (int d = 0; d < D; ++d) _mm512_storeu_pd(rij[d] + nh, _mm512_maskz_compress_pd(in, a[d]));
-    _mm512_storeu_si512(static_cast<void*>(jout + nh), _mm512_maskz_compress_epi32(__mmask16(in), j));
+    // Unconditional stores: a branch on `in` would be mispredicted about half the time. One
+    // compress of the lane numbers, then a permute per output: a compress costs the shuffle
+    // port twice what a permute does, and this loop is bound by that port.
+    const __m512i sel = _mm512_maskz_compress_epi64(in, lane64);  // the hits' lanes, in order
+    // (the all-ones masked forms: the unmasked ones' undefined pass-through trips GCC 12's
+    // -Wmaybe-uninitialized, as for max8)
+    const __mmask8 all = 0xff;
+    _mm512_storeu_pd(r2 + nh, _mm512_maskz_permutexvar_pd(all, sel, acc));
+    for (int d = 0; d < D; ++d) _mm512_storeu_pd(rij[d] + nh, _mm512_maskz_permutexvar_pd(all, sel, a[d]));
+    const __m256i j =
+        _mm256_add_epi32(_mm512_maskz_cvtepi64_epi32(all, sel), _mm256_set1_epi32(static_cast<int>(base)));
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(jout + nh), j);
     nh += static_cast<std::size_t>(__builtin_popcount(in));
   }
   return nh;
