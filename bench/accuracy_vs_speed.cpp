@@ -49,6 +49,7 @@
 
 #include "sph/analytic/l1.hpp"
 #include "sph/analytic/riemann.hpp"
+#include "sph/analytic/sod_charted_methods.hpp"
 #include "sph/grid/godunov.hpp"
 #include "sph/grid/lax_wendroff.hpp"
 #include "sph/grid/operator_split.hpp"
@@ -133,8 +134,11 @@ constexpr sph::Physics with_conductivity{.viscosity_switch = sph::ViscositySwitc
 template <template <int, class> class K, sph::Physics Ph>
 using Tube = sph::Scene<1, double, K, sph::IdealGas, Ph, std::array<bool, 1>{true}>;
 
-// eta per kernel (header comment).
-constexpr double eta_m4 = sph::scenes::ShockTubeDefaults::eta, eta_gauss = 1.1, eta_c2 = 1.7, eta_c4 = 1.7;
+// eta per kernel (header comment), as sod_shock_tube runs the charted methods.
+constexpr double eta_m4 = sph::analytic::charted_eta("sph-cubic"), eta_gauss = sph::analytic::charted_eta("sph-gaussian"),
+                 eta_c2 = sph::analytic::charted_eta("sph-wendland-c2"),
+                 eta_c4 = sph::analytic::charted_eta("sph-wendland-c4");
+static_assert(eta_m4 == sph::scenes::ShockTubeDefaults::eta && eta_gauss > 0 && eta_c2 > 0 && eta_c4 > 0);
 
 // Does `name` match the --only list (comma-separated substrings; empty matches everything)?
 bool selected(const std::string& name, const std::string& only) {

@@ -33,6 +33,7 @@
 #include "sph/analytic/planner.hpp"
 #include "sph/analytic/riemann.hpp"
 #include "sph/analytic/sod_accuracy_table.hpp"
+#include "sph/analytic/sod_charted_methods.hpp"
 #include "sph/scenes/shock_tube.hpp"
 
 namespace {
@@ -53,22 +54,9 @@ struct TubeFlags {
   std::optional<analytic::Plan> plan;
 };
 
-// The accuracy table's SPH methods and the flags that reproduce each (bench/accuracy_vs_speed.cpp:
-// ShockTubeDefaults' viscosity and switch constants, XSPH eps = 1, Courant 0.3).
-struct ChartedMethod {
-  const char* method;
-  const char* kernel;
-  const char* viscosity;
-  double conductivity, eta;
-};
-constexpr ChartedMethod charted_methods[] = {
-    {"sph-cubic", "cubic", "switch", 0.0, 1.0},
-    {"sph-cubic-no-switch", "cubic", "monaghan", 0.0, 1.0},
-    {"sph-cubic-conductivity", "cubic", "switch", 1.0, 1.0},
-    {"sph-gaussian", "gaussian", "switch", 0.0, 1.1},
-    {"sph-wendland-c2", "wendland-c2", "switch", 0.0, 1.7},
-    {"sph-wendland-c4", "wendland-c4", "switch", 0.0, 1.7},
-};
+// The accuracy table's SPH methods and the flags that reproduce each.
+constexpr const auto& charted_methods = analytic::sod_charted_sph_methods;
+static_assert(analytic::charted_eta("sph-cubic") == scenes::ShockTubeDefaults::eta);
 
 constexpr double target_margin = 0.9;
 
@@ -90,7 +78,7 @@ std::optional<FlagError> plan_particles(HydroFlags& f, TubeFlags& tf, bool eta_g
       f.gamma != scenes::sod_gamma || *f.t_end != 0.2)
     return FlagError{"--target-l1", "the accuracy table is Sod's problem in 1-D at t = 0.2 (no --dim, --left, "
                                     "--right, --gamma or --t-end other than Sod's)"};
-  const ChartedMethod* m = nullptr;
+  const analytic::ChartedSphMethod* m = nullptr;
   for (const auto& c : charted_methods)
     if (f.kernel == c.kernel && f.viscosity == c.viscosity && f.conductivity == c.conductivity) m = &c;
   std::string known;
@@ -291,9 +279,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "%s: error: %s\n", program.c_str(), e.what());
     return bad_input;
   }
-  // Without --eta, each kernel runs at the eta charted for it (where its 1-D lattice density
-  // bias is small; bench/accuracy_vs_speed.cpp): M4 1.0 (ShockTubeDefaults), Gaussian 1.1,
-  // Wendland C2 and C4 1.7.
+  // Without --eta, each kernel runs at the eta charted for it (analytic/sod_charted_methods.hpp:
+  // where its 1-D lattice density bias is small).
   if (!f.eta) {
     for (const auto& c : charted_methods)
       if (f.kernel == c.kernel) f.eta = c.eta;

@@ -7,6 +7,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -562,13 +563,13 @@ TEST_CASE("for_all_spans: each particle once, its neighbours those of the brute 
         std::sort(a.begin(), a.end());
         std::sort(b.begin(), b.end());
         REQUIRE(a.size() == b.size());
+        const auto values = [](const Hit& e) {
+          return std::array<double, 4>{std::get<1>(e), std::get<2>(e), std::get<3>(e), std::get<4>(e)};
+        };
         for (std::size_t k = 0; k < a.size(); ++k) {
           REQUIRE(std::get<0>(a[k]) == std::get<0>(b[k]));
-          for (int c = 1; c <= 4; ++c) {
-            const double x = c == 1 ? std::get<1>(a[k]) : c == 2 ? std::get<2>(a[k]) : c == 3 ? std::get<3>(a[k]) : std::get<4>(a[k]);
-            const double y = c == 1 ? std::get<1>(b[k]) : c == 2 ? std::get<2>(b[k]) : c == 3 ? std::get<3>(b[k]) : std::get<4>(b[k]);
-            REQUIRE(x == Approx(y).margin(1e-14));
-          }
+          const auto x = values(a[k]), y = values(b[k]);
+          for (int c = 0; c < 4; ++c) REQUIRE(x[c] == Approx(y[c]).margin(1e-14));
         }
         pairs += a.size();
       }

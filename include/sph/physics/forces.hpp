@@ -95,7 +95,8 @@ void compute_forces(P& p, const Finder& finder, const ForceParams<typename P::Sc
   // whatever the thread), so a, du and v_sig do not depend on the thread count.
   finder.for_all_spans(Kernel::support, Query::symmetric, [] { return 0; }, [&](int&, const NeighbourSpan<D, S>& s) {
     const Index i = s.i;
-    const auto dwnorm = [](S hinv) { return Kernel::sigma * ipow_dim<Kernel::dim>(hinv) * hinv; };  // dW/dr = dwnorm f'(q)
+    // dW/dr(r, h) = dwnorm(1/h) f'(r/h)
+    const auto dwnorm = [](S hinv) { return Kernel::sigma * ipow_dim<Kernel::dim>(hinv) * hinv; };
     const S hinv_i = hinv[i], dwn_i = dwnorm(hinv_i), P_i = Pp[i], rho_i = rho[i], c_i = cs[i], h_i = h[i];
     const S alpha_i = per_particle_alpha ? alpha[i] : S(0), bal_i = balsara ? bal[i] : S(0);
     const S u_i = Ph.conductivity ? u[i] : S(0), p_i = Ph.conductivity ? pr[i] : S(0);
