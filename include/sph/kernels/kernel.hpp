@@ -34,9 +34,11 @@ struct Kernel {
     const S hinv = S(1) / h;
     return sigma * ipow_dim<D>(hinv) * shape::f(r * hinv);
   }
+  /// The factor of f'(q) in dW/dr: sigma_D / h^(D+1), from 1/h (loops that keep 1/h use it).
+  static S dW_norm(S hinv) { return sigma * ipow_dim<D>(hinv) * hinv; }
   static S dWdr(S r, S h) {
     const S hinv = S(1) / h;
-    return sigma * ipow_dim<D>(hinv) * hinv * shape::df(r * hinv);
+    return dW_norm(hinv) * shape::df(r * hinv);
   }
   /// grad_i W(|r_i - r_j|, h) for r_ij = r_i - r_j of length r (zero at r = 0).
   static VecD gradW(const VecD& rij, S r, S h) {

@@ -95,9 +95,7 @@ void compute_forces(P& p, const Finder& finder, const ForceParams<typename P::Sc
   // whatever the thread), so a, du and v_sig do not depend on the thread count.
   finder.for_all_spans(Kernel::support, Query::symmetric, [] { return 0; }, [&](int&, const NeighbourSpan<D, S>& s) {
     const Index i = s.i;
-    // dW/dr(r, h) = dwnorm(1/h) f'(r/h)
-    const auto dwnorm = [](S hinv) { return Kernel::sigma * ipow_dim<Kernel::dim>(hinv) * hinv; };
-    const S hinv_i = hinv[i], dwn_i = dwnorm(hinv_i), P_i = Pp[i], rho_i = rho[i], c_i = cs[i], h_i = h[i];
+    const S hinv_i = hinv[i], dwn_i = Kernel::dW_norm(hinv_i), P_i = Pp[i], rho_i = rho[i], c_i = cs[i], h_i = h[i];
     const S alpha_i = per_particle_alpha ? alpha[i] : S(0), bal_i = balsara ? bal[i] : S(0);
     const S u_i = Ph.conductivity ? u[i] : S(0), p_i = Ph.conductivity ? pr[i] : S(0);
     S vi[D];
@@ -118,7 +116,7 @@ void compute_forces(P& p, const Finder& finder, const ForceParams<typename P::Sc
         vij[d] = vi[d] - v[D * j + static_cast<std::size_t>(d)];
         w += vij[d] * rhat[d];
       }
-      const S dWi = dwn_i * shape::df(r * hinv_i), dWj = dwnorm(hinv[j]) * shape::df(r * hinv[j]);
+      const S dWi = dwn_i * shape::df(r * hinv_i), dWj = Kernel::dW_norm(hinv[j]) * shape::df(r * hinv[j]);
       const S mj = m[j], Pj = Pp[j];
       S coeff = pressure_force(mj, P_i, Pj, dWi, dWj);
       S du = 0;

@@ -5,7 +5,6 @@
 //   (div v)_i  = -1/(Omega_i rho_i) sum_j m_j v_ij . grad_i W_ij(h_i)
 //   (curl v)_i = -1/(Omega_i rho_i) sum_j m_j v_ij x grad_i W_ij(h_i)
 // The switches (switches.hpp) use div v and |curl v|; curl is zero in 1-D.
-#include <Eigen/Geometry>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -20,27 +19,21 @@ struct VelocityGradient {
   S div = 0;
   Vec<3, S> curl = Vec<3, S>::Zero();  // z component only in 2-D, unused in 1-D
 
-  /// Add neighbour j: mj, v_ij, grad_i W_ij(h_i).
-  void add(S mj, const Vec<D, S>& vij, const Vec<D, S>& gradW) {
-    div += mj * vij.dot(gradW);
-    if constexpr (D == 2) curl[2] += mj * (vij[0] * gradW[1] - vij[1] * gradW[0]);
-    if constexpr (D == 3) curl += mj * vij.cross(gradW);
-  }
   /// Finish with the normalisation -1/(Omega_i rho_i): returns div v_i; |curl v_i| in curl_norm.
   S divergence(S omega, S rho) const { return -div / (omega * rho); }
   S curl_norm(S omega, S rho) const { return curl.norm() / (omega * rho); }
 };
 
-/// The sums of add() over particle i's neighbours in a cache (smoothing_length.hpp's
-/// NeighbourCache: j, r_ij, r^2, r, m_j) that lie within support * h_i, i itself excluded, with
-/// v_ij = v_i - v_j from v (D x N, column-major). One loop over the cache, written out per
-/// component so that it vectorises.
+/// The sums sum_j m_j v_ij . grad_i W_ij(h_i) (div) and sum_j m_j v_ij x grad_i W_ij(h_i) (curl)
+/// over particle i's neighbours in a cache (smoothing_length.hpp's NeighbourCache: j, r_ij, r^2,
+/// r, m_j) that lie within support * h_i, i itself excluded, with v_ij = v_i - v_j from v (D x N,
+/// column-major). One loop over the cache, written out per component so that it vectorises.
 template <class Kernel, class Cache, class S>
 VelocityGradient<Kernel::dim, S> velocity_gradient_sums(const Cache& c, const S* v, Index i, S h) {
   constexpr int D = Kernel::dim;
   using shape = typename Kernel::shape;
   const S rmax2 = (Kernel::support * h) * (Kernel::support * h);
-  const S hinv = S(1) / h, dwnorm = Kernel::sigma * ipow_dim<D>(hinv) * hinv;  // dW/dr = dwnorm f'(q)
+  const S hinv = S(1) / h, dwnorm = Kernel::dW_norm(hinv);  // dW/dr = dwnorm f'(q)
   S vi[D];
   for (int d = 0; d < D; ++d) vi[d] = v[D * i + static_cast<std::size_t>(d)];
   const std::uint32_t* js = c.j();

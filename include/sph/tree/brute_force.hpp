@@ -35,35 +35,23 @@ class BruteForce {
   }
   template <class F>
   void for_all(S support, Query q, F&& f) const {
-    const auto n = static_cast<long long>(size());
-#pragma omp parallel for schedule(dynamic, 64)
-    for (long long ii = 0; ii < n; ++ii) {
-      const auto i = static_cast<Index>(ii);
-      auto g = [&](Index j, const Vec<D, S>& rij, S r2) { f(i, j, rij, r2); };
-      if (q == Query::gather) for_each_neighbour(i, support * h_[i], g);
-      else for_each_neighbour_symmetric(i, support, g);
-    }
+    struct None {};
+    for_all_spans(support, q, [] { return None{}; }, [&f](None&, const NeighbourSpan<D, S>& s) {
+      for (std::size_t k = 0; k < s.count; ++k) f(s.i, Index(s.j[k]), s.r_ij(k), s.r2[k]);
+    });
   }
   /// As Octree::for_all_particles: per-thread ctx = make(), f(ctx, i, j, r_ij, r^2) for i's
   /// neighbours, then done(ctx, i), on one thread.
   template <class Make, class F, class Done>
   void for_all_particles(S support, Query q, Make&& make, F&& f, Done&& done) const {
-    const auto n = static_cast<long long>(size());
-#pragma omp parallel
-    {
-      auto ctx = make();
-#pragma omp for schedule(dynamic, 64)
-      for (long long ii = 0; ii < n; ++ii) {
-        const auto i = static_cast<Index>(ii);
-        auto g = [&](Index j, const Vec<D, S>& rij, S r2) { f(ctx, i, j, rij, r2); };
-        if (q == Query::gather) for_each_neighbour(i, support * h_[i], g);
-        else for_each_neighbour_symmetric(i, support, g);
-        done(ctx, i);
-      }
-    }
+    for_all_spans(support, q, make, [&](auto& ctx, const NeighbourSpan<D, S>& s) {
+      for (std::size_t k = 0; k < s.count; ++k) f(ctx, s.i, Index(s.j[k]), s.r_ij(k), s.r2[k]);
+      done(ctx, s.i);
+    });
   }
   /// As Octree::for_all_spans: per-thread ctx = make(), then f(ctx, span) with all of i's
-  /// neighbours, in the order of for_all, on one thread.
+  /// neighbours, in the order of for_each_neighbour, on one thread. (for_all and
+  /// for_all_particles are loops over these spans.)
   template <class Make, class F>
   void for_all_spans(S support, Query q, Make&& make, F&& f) const {
     const auto n = static_cast<long long>(size());
