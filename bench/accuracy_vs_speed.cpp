@@ -47,17 +47,17 @@
 #include <omp.h>
 #endif
 
-#include "sph/analytic/l1.hpp"
-#include "sph/analytic/riemann.hpp"
-#include "sph/analytic/sod_charted_methods.hpp"
-#include "sph/grid/godunov.hpp"
-#include "sph/grid/lax_wendroff.hpp"
-#include "sph/grid/operator_split.hpp"
+#include "sph/reference/analytic/l1.hpp"
+#include "sph/reference/analytic/riemann.hpp"
+#include "problems/sod_charted_methods.hpp"
+#include "sph/reference/grid/godunov.hpp"
+#include "sph/reference/grid/lax_wendroff.hpp"
+#include "sph/reference/grid/operator_split.hpp"
 #include "sph/kernels/gaussian.hpp"
 #include "sph/kernels/wendland.hpp"
 #include "sph/ics/lattice.hpp"
-#include "sph/scenes/sedov.hpp"
-#include "sph/scenes/shock_tube.hpp"
+#include "problems/sedov.hpp"
+#include "problems/shock_tube.hpp"
 
 namespace {
 
@@ -182,7 +182,7 @@ SedovResult run_sedov(int n, double eta) {
 }
 template <template <int, class> class K, sph::Physics Ph>
 using Blast = sph::Scene<3, double, K, sph::IdealGas, Ph, std::array<bool, 3>{true, true, true}>;
-// As examples/sedov_blast: the entropy-conserving (asymmetric) energy equation, which keeps u > 0
+// As src/apps/sedov_blast: the entropy-conserving (asymmetric) energy equation, which keeps u > 0
 // in the cold gas ahead of the shock (with the symmetric form the cooling criterion drives dt to
 // the floor within 70 steps at 12^3 and 16^3, measured), and the Cullen & Dehnen (2010) switch.
 constexpr sph::Physics sedov_switch{.viscosity_switch = sph::ViscositySwitch::cullen_dehnen,

@@ -8,7 +8,7 @@ Three log-log panels (L1 of rho, v, p against the median wall time), one line pe
 marked: the points no other point beats in both time and error. If accuracy_vs_speed_sedov.csv
 lies next to the CSV (accuracy_vs_speed --sedov), also accuracy_vs_speed_sedov.png next to the
 PNG: relative shock-radius error and L1(rho) of the 3-D Sedov blast against wall time.
-    /usr/bin/python3 bench/plot_accuracy_vs_speed.py CSV --cpp-table include/sph/analytic/sod_accuracy_table.hpp
+    /usr/bin/python3 bench/plot_accuracy_vs_speed.py CSV --cpp-table include/problems/sod_accuracy_table.hpp
 
 writes the CSV's measurements as the planner's compiled-in table instead (no plot).
 Needs matplotlib (Debian: python3-matplotlib) for the plot. Standard library otherwise.
@@ -59,7 +59,7 @@ def cpp_table(rows, csv_path, out):
         "// the planner (planner.hpp) uses them only to rank methods against each other.",
         "#include <vector>",
         "",
-        '#include "sph/analytic/planner.hpp"',
+        '#include "problems/planner.hpp"',
         "",
         "namespace sph::analytic {",
         "",

@@ -41,7 +41,7 @@ case "$mode" in
   run)
     build release
     out=output/sod_shock_tube
-    ./build/release/examples/sod_shock_tube --out "$out" "$@"
+    ./build/release/bin/sod_shock_tube --out "$out" "$@"
     # The profile picture of the final snapshot against the exact solution (Debian's python3).
     last=$(ls "$out"/snapshot_*.hdf5 | tail -n 1)
     png=$(/usr/bin/python3 examples/plot_profiles.py "$last" --title "Sod shock tube (SPH)" --window=-0.4,0.4 --out "$out/sod_profiles.png")

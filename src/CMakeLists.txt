@@ -1,24 +1,7 @@
-# Every *.cpp here is one program of the same name, linked with sph::sph (and sph::io when the
-# source contains the line  // needs: io).
-file(GLOB _sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-foreach(src IN LISTS _sources)
-  get_filename_component(name ${src} NAME_WE)
-  file(STRINGS ${src} needs_line REGEX "^// needs:" LIMIT_COUNT 1)
-  string(REGEX REPLACE "^// needs:[ ]*" "" needs "${needs_line}")
-  separate_arguments(needs)
-  if("io" IN_LIST needs AND NOT SPH_WITH_IO)
-    continue()
-  endif()
-  sph_program(${name} ${src})
-  if("io" IN_LIST needs)
-    target_link_libraries(${name} PRIVATE sph::io)
-  endif()
-  if("cli" IN_LIST needs)
-    find_package(CLI11 REQUIRED)
-    target_link_libraries(${name} PRIVATE CLI11::CLI11)
-  endif()
-  if("nanoflann" IN_LIST needs)
-    find_package(nanoflann REQUIRED)
-    target_link_libraries(${name} PRIVATE nanoflann::nanoflann)
-  endif()
-endforeach()
+# What is compiled: the problem set-ups the programs share (src/problems, private headers), the
+# engine instances of the programs' scenes, and the programs themselves (src/apps).
+add_library(sph_problems INTERFACE)
+target_include_directories(sph_problems INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(sph_problems INTERFACE sph::sph)
+
+add_subdirectory(apps)

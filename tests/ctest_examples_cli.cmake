@@ -1,6 +1,6 @@
 # Bad command-line input to the sedov_blast, kelvin_helmholtz and gresho_vortex examples: each
 # case runs the program with one bad flag and passes when it exits with status 2 after one line
-# on stderr that names the flag (examples/common/cli.hpp conventions); --help exits 0.
+# on stderr that names the flag (src/apps/common/cli.hpp conventions); --help exits 0.
 # And one restart case per program: a run with 2 snapshots, and a second one restarted from the
 # middle snapshot, must print the same figures (every key of the JSON line but wall_s and steps).
 #

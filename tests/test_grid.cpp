@@ -10,10 +10,10 @@
 #include <numbers>
 #include <vector>
 
-#include "sph/analytic/riemann.hpp"
-#include "sph/grid/godunov.hpp"
-#include "sph/grid/lax_wendroff.hpp"
-#include "sph/grid/operator_split.hpp"
+#include "sph/reference/analytic/riemann.hpp"
+#include "sph/reference/grid/godunov.hpp"
+#include "sph/reference/grid/lax_wendroff.hpp"
+#include "sph/reference/grid/operator_split.hpp"
 
 using namespace sph::grid;
 using sph::Index;

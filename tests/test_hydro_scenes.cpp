@@ -10,13 +10,13 @@
 #include <numbers>
 #include <vector>
 
-#include "sph/analytic/sedov.hpp"
+#include "sph/reference/analytic/sedov.hpp"
 #include "sph/ics/lattice.hpp"
 #include "sph/physics/eos.hpp"
 #include "sph/scene.hpp"
-#include "sph/scenes/gresho.hpp"
-#include "sph/scenes/kelvin_helmholtz.hpp"
-#include "sph/scenes/sedov.hpp"
+#include "problems/gresho.hpp"
+#include "problems/kelvin_helmholtz.hpp"
+#include "problems/sedov.hpp"
 
 namespace {
 using Sedov3 =

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "sph/kernels.hpp"
-#include "sph/scenes/shock_tube.hpp"
+#include "problems/shock_tube.hpp"
 #include "sph/simulation.hpp"
 #include "sph/tree/brute_force.hpp"
 

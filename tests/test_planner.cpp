@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "sph/analytic/planner.hpp"
-#include "sph/analytic/sod_accuracy_table.hpp"
+#include "problems/planner.hpp"
+#include "problems/sod_accuracy_table.hpp"
 
 using namespace sph::analytic;
 

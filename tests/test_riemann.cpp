@@ -13,8 +13,8 @@
 #include <random>
 #include <vector>
 
-#include "sph/analytic/l1.hpp"
-#include "sph/analytic/riemann.hpp"
+#include "sph/reference/analytic/l1.hpp"
+#include "sph/reference/analytic/riemann.hpp"
 
 using sph::analytic::ExactRiemann;
 using sph::analytic::Primitive;

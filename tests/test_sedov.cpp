@@ -10,7 +10,7 @@
 #include <limits>
 #include <numbers>
 
-#include "sph/analytic/sedov.hpp"
+#include "sph/reference/analytic/sedov.hpp"
 
 using sph::analytic::SedovTaylor;
 

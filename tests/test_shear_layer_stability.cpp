@@ -9,8 +9,8 @@
 #include <complex>
 #include <numbers>
 
-#include "sph/scenes/kelvin_helmholtz.hpp"
-#include "sph/scenes/shear_layer_stability.hpp"
+#include "problems/kelvin_helmholtz.hpp"
+#include "problems/shear_layer_stability.hpp"
 
 using sph::scenes::ShearLayer;
 using sph::scenes::shear_layer_mode;

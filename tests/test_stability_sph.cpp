@@ -19,9 +19,9 @@
 #include <cstddef>
 #include <vector>
 
-#include "sph/analytic/l1.hpp"
-#include "sph/analytic/riemann.hpp"
-#include "sph/scenes/shock_tube.hpp"
+#include "sph/reference/analytic/l1.hpp"
+#include "sph/reference/analytic/riemann.hpp"
+#include "problems/shock_tube.hpp"
 
 using namespace sph;
 

@@ -20,8 +20,8 @@
 #include <utility>
 
 #include "sph/core/errors.hpp"
-#include "sph/grid/boundary.hpp"
-#include "sph/grid/state.hpp"
+#include "sph/reference/grid/boundary.hpp"
+#include "sph/reference/grid/state.hpp"
 
 namespace sph::grid {
 

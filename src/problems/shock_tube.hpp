@@ -24,7 +24,7 @@
 #include <cmath>
 #include <cstddef>
 
-#include "sph/analytic/riemann.hpp"
+#include "sph/reference/analytic/riemann.hpp"
 #include "sph/core/box.hpp"
 #include "sph/core/errors.hpp"
 #include "sph/kernels/cubic_spline.hpp"

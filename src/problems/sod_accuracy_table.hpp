@@ -6,7 +6,7 @@
 // the planner (planner.hpp) uses them only to rank methods against each other.
 #include <vector>
 
-#include "sph/analytic/planner.hpp"
+#include "problems/planner.hpp"
 
 namespace sph::analytic {
 

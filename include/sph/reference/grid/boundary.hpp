@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "sph/core/errors.hpp"
-#include "sph/grid/state.hpp"
+#include "sph/reference/grid/state.hpp"
 
 namespace sph::grid {
 

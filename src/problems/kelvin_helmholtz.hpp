@@ -39,7 +39,7 @@
 #include "sph/core/errors.hpp"
 #include "sph/core/types.hpp"
 #include "sph/ics/equal_mass.hpp"
-#include "sph/scenes/shear_layer_stability.hpp"
+#include "problems/shear_layer_stability.hpp"
 
 namespace sph::scenes {
 

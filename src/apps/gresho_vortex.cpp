@@ -22,7 +22,7 @@
 #include "common/hydro_run.hpp"
 #include "sph/ics/glass.hpp"
 #include "sph/ics/lattice.hpp"
-#include "sph/scenes/gresho.hpp"
+#include "problems/gresho.hpp"
 
 namespace {
 

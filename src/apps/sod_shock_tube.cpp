@@ -29,12 +29,12 @@
 #include <string>
 
 #include "common/hydro_run.hpp"
-#include "sph/analytic/l1.hpp"
-#include "sph/analytic/planner.hpp"
-#include "sph/analytic/riemann.hpp"
-#include "sph/analytic/sod_accuracy_table.hpp"
-#include "sph/analytic/sod_charted_methods.hpp"
-#include "sph/scenes/shock_tube.hpp"
+#include "sph/reference/analytic/l1.hpp"
+#include "problems/planner.hpp"
+#include "sph/reference/analytic/riemann.hpp"
+#include "problems/sod_accuracy_table.hpp"
+#include "problems/sod_charted_methods.hpp"
+#include "problems/shock_tube.hpp"
 
 namespace {
 

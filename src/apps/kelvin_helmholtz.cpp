@@ -30,7 +30,7 @@
 #include <vector>
 
 #include "common/hydro_run.hpp"
-#include "sph/scenes/kelvin_helmholtz.hpp"
+#include "problems/kelvin_helmholtz.hpp"
 
 namespace {
 

@@ -11,7 +11,7 @@
 #include <string>
 #include <system_error>
 
-#include "sph/analytic/riemann.hpp"
+#include "sph/reference/analytic/riemann.hpp"
 
 namespace sph::examples {
 

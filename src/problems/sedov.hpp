@@ -28,7 +28,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "sph/analytic/sedov.hpp"
+#include "sph/reference/analytic/sedov.hpp"
 #include "sph/core/box.hpp"
 #include "sph/core/errors.hpp"
 #include "sph/core/types.hpp"

@@ -10,7 +10,7 @@
 #include <functional>
 #include <vector>
 
-#include "sph/analytic/riemann.hpp"
+#include "sph/reference/analytic/riemann.hpp"
 #include "sph/core/errors.hpp"
 #include "sph/core/types.hpp"
 

@@ -54,10 +54,10 @@
 #include <cmath>
 #include <vector>
 
-#include "sph/grid/boundary.hpp"
-#include "sph/grid/limiter.hpp"
-#include "sph/grid/scheme.hpp"
-#include "sph/grid/state.hpp"
+#include "sph/reference/grid/boundary.hpp"
+#include "sph/reference/grid/limiter.hpp"
+#include "sph/reference/grid/scheme.hpp"
+#include "sph/reference/grid/state.hpp"
 
 namespace sph::grid {
 

@@ -25,10 +25,10 @@
 #include <string>
 
 #include "common/hydro_run.hpp"
-#include "sph/analytic/sedov.hpp"
+#include "sph/reference/analytic/sedov.hpp"
 #include "sph/ics/glass.hpp"
 #include "sph/ics/lattice.hpp"
-#include "sph/scenes/sedov.hpp"
+#include "problems/sedov.hpp"
 
 namespace {
 

@@ -9,7 +9,7 @@
 #include <cstddef>
 #include <string_view>
 
-#include "sph/analytic/riemann.hpp"
+#include "sph/reference/analytic/riemann.hpp"
 #include "sph/core/errors.hpp"
 
 namespace sph::analytic {

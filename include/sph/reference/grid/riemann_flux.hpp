@@ -18,9 +18,9 @@
 #include <cmath>
 #include <string>
 
-#include "sph/analytic/riemann.hpp"
+#include "sph/reference/analytic/riemann.hpp"
 #include "sph/core/errors.hpp"
-#include "sph/grid/state.hpp"
+#include "sph/reference/grid/state.hpp"
 
 namespace sph::grid {
 

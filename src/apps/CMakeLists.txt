@@ -1,0 +1,23 @@
+# Every *.cpp here is one program of the same name, linked with sph::sph and the problem set-ups
+# (and sph::io, CLI11 or nanoflann when the source contains the line  // needs: io cli ...).
+# The programs land in <build>/bin.
+file(GLOB _sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+foreach(src IN LISTS _sources)
+  get_filename_component(name ${src} NAME_WE)
+  file(STRINGS ${src} needs_line REGEX "^// needs:" LIMIT_COUNT 1)
+  string(REGEX REPLACE "^// needs:[ ]*" "" needs "${needs_line}")
+  separate_arguments(needs)
+  if("io" IN_LIST needs AND NOT SPH_WITH_IO)
+    continue()
+  endif()
+  sph_program(${name} ${src})
+  target_link_libraries(${name} PRIVATE sph_problems)
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+  if("io" IN_LIST needs)
+    target_link_libraries(${name} PRIVATE sph::io)
+  endif()
+  if("cli" IN_LIST needs)
+    find_package(CLI11 REQUIRED)
+    target_link_libraries(${name} PRIVATE CLI11::CLI11)
+  endif()
+endforeach()
