@@ -19,6 +19,7 @@
 #include "sph/integrate/leapfrog.hpp"
 #include "sph/integrate/state.hpp"
 #include "sph/integrate/timestep.hpp"
+#include "sph/parameters.hpp"
 #include "sph/physics/continuity.hpp"
 #include "sph/physics/density.hpp"
 #include "sph/physics/eos.hpp"
@@ -30,32 +31,6 @@
 #include "sph/scene.hpp"
 
 namespace sph {
-
-/// Every runtime constant of a run.
-template <class Scene>
-struct Parameters {
-  using S = typename Scene::Scalar;
-  typename Scene::Eos eos{};
-  SmoothingLengthParams<S> h{};
-  ForceParams<S> force{};  ///< viscosity, conductivity, XSPH
-  SwitchParams<S> switches{};
-  TimestepParams<S> time{};
-  /// Keep a copy of the state before each step; on an instability the engine returns to it
-  /// (particles() and state() are then the last good step) before rethrowing. Off by default:
-  /// the copy is a second particle store (as much memory again), and what a failed run must
-  /// leave intact is its last snapshot on disk, which the writer never touches after the fact.
-  bool keep_last_good = false;
-
-  void validate() const {
-    eos.validate();
-    h.validate();
-    force.viscosity.validate();
-    force.conductivity.validate();
-    force.xsph.validate();
-    switches.validate(force.viscosity.alpha);
-    time.validate();
-  }
-};
 
 template <class Scene>
 class Simulation {
