@@ -106,15 +106,17 @@ Result run_grid(std::size_t n, Args... args) {
 
 // The SPH shock tube of scene Sc: ShockTubeDefaults' parameters with smoothing factor eta.
 template <class Sc>
-Result run_sph(std::size_t n, double eta) {
+Result run_sph(std::size_t n, double eta, sph::Physics physics, double alpha_u = 0) {
   using Defaults = sph::scenes::ShockTubeDefaults;
   const double g = sph::scenes::sod_gamma;
   auto tube = sph::scenes::shock_tube_1d<Sc>(sph::scenes::sod_left, sph::scenes::sod_right, n,
                                              sph::IdealGas<double>{g}, eta);
   const auto dp = Defaults::parameters(g);
   sph::Parameters<Sc> prm;
+  prm.physics = physics;
   prm.eos.gamma = g;
   prm.h.eta = eta;
+  prm.force.conductivity.alpha_u = alpha_u;
   prm.force.viscosity = dp.force.viscosity;
   prm.force.xsph = dp.force.xsph;
   prm.switches = dp.switches;
@@ -128,11 +130,11 @@ Result run_sph(std::size_t n, double eta) {
 }
 
 constexpr sph::Physics with_switch = sph::scenes::ShockTubeDefaults::physics;
-constexpr sph::Physics no_switch{.viscosity_switch = sph::ViscositySwitch::none, .xsph = true};
-constexpr sph::Physics with_conductivity{.viscosity_switch = sph::ViscositySwitch::morris_monaghan,
-                                         .conductivity = true, .xsph = true};
-template <template <int, class> class K, sph::Physics Ph>
-using Tube = sph::Scene<1, double, K, sph::IdealGas, Ph, std::array<bool, 1>{true}>;
+// (as charted: the symmetric energy form for these two)
+constexpr sph::Physics no_switch{.viscosity_switch = sph::ViscositySwitch::none};
+constexpr sph::Physics with_conductivity{.viscosity_switch = sph::ViscositySwitch::morris_monaghan};
+template <template <int, class> class K>
+using Tube = sph::programs::ProgramScene<1, K>;
 
 // eta per kernel (header comment), as sod_shock_tube runs the charted methods.
 constexpr double eta_m4 = sph::analytic::charted_eta("sph-cubic"), eta_gauss = sph::analytic::charted_eta("sph-gaussian"),
@@ -161,11 +163,12 @@ struct SedovResult {
   long long steps;
 };
 template <class Sc>
-SedovResult run_sedov(int n, double eta) {
+SedovResult run_sedov(int n, double eta, sph::Physics physics) {
   constexpr double t = 0.05, gamma = 5.0 / 3.0;
   sph::Box<3, double> box;
   box.periodic = {true, true, true};
   sph::Parameters<Sc> prm;
+  prm.physics = physics;
   prm.eos.gamma = gamma;
   prm.h.eta = eta;
   const sph::scenes::SedovSetup setup;
@@ -180,8 +183,8 @@ SedovResult run_sedov(int n, double eta) {
   const double l1 = sph::scenes::sedov_l1_density(p, box, c, exact, t, std::min(1.5 * R_exact, 0.5));
   return {R, R_exact, l1, static_cast<long long>(sim.state().step)};
 }
-template <template <int, class> class K, sph::Physics Ph>
-using Blast = sph::Scene<3, double, K, sph::IdealGas, Ph, std::array<bool, 3>{true, true, true}>;
+template <template <int, class> class K>
+using Blast = sph::programs::ProgramScene<3, K>;
 // As src/apps/sedov_blast: the entropy-conserving (asymmetric) energy equation, which keeps u > 0
 // in the cold gas ahead of the shock (with the symmetric form the cooling criterion drives dt to
 // the floor within 70 steps at 12^3 and 16^3, measured), and the Cullen & Dehnen (2010) switch.
@@ -194,9 +197,9 @@ struct SedovMethod {
   std::function<SedovResult(int)> run;
 };
 std::vector<SedovMethod> sedov_methods() {
-  return {{"sph3d-cubic", [](int n) { return run_sedov<Blast<sph::CubicSpline, sedov_switch>>(n, 1.2); }},
-          {"sph3d-cubic-no-switch", [](int n) { return run_sedov<Blast<sph::CubicSpline, sedov_plain>>(n, 1.2); }},
-          {"sph3d-wendland-c2", [](int n) { return run_sedov<Blast<sph::WendlandC2, sedov_switch>>(n, 1.5); }}};
+  return {{"sph3d-cubic", [](int n) { return run_sedov<Blast<sph::CubicSpline>>(n, 1.2, sedov_switch); }},
+          {"sph3d-cubic-no-switch", [](int n) { return run_sedov<Blast<sph::CubicSpline>>(n, 1.2, sedov_plain); }},
+          {"sph3d-wendland-c2", [](int n) { return run_sedov<Blast<sph::WendlandC2>>(n, 1.5, sedov_switch); }}};
 }
 
 std::vector<Method> all_methods(bool quick) {
@@ -208,18 +211,18 @@ std::vector<Method> all_methods(bool quick) {
   m.push_back({"grid", "lax-wendroff", grid_n, [](std::size_t n) { return run_grid<LaxWendroff>(n); }});
   m.push_back({"grid", "operator-split", grid_n, [](std::size_t n) { return run_grid<OperatorSplit>(n); }});
   m.push_back({"grid", "godunov", grid_n, [](std::size_t n) { return run_grid<Godunov>(n); }});
-  m.push_back({"sph", "sph-cubic", sph_n, [](std::size_t n) { return run_sph<sph::scenes::ShockTubeDefaults::Scene>(n, eta_m4); }});
+  m.push_back({"sph", "sph-cubic", sph_n, [](std::size_t n) { return run_sph<sph::scenes::ShockTubeDefaults::Scene>(n, eta_m4, with_switch); }});
   if (quick) return m;
   m.push_back({"sph", "sph-gaussian", sph_n,
-               [](std::size_t n) { return run_sph<Tube<sph::Gaussian, with_switch>>(n, eta_gauss); }});
+               [](std::size_t n) { return run_sph<Tube<sph::Gaussian>>(n, eta_gauss, with_switch); }});
   m.push_back({"sph", "sph-wendland-c2", sph_n,
-               [](std::size_t n) { return run_sph<Tube<sph::WendlandC2, with_switch>>(n, eta_c2); }});
+               [](std::size_t n) { return run_sph<Tube<sph::WendlandC2>>(n, eta_c2, with_switch); }});
   m.push_back({"sph", "sph-wendland-c4", sph_n,
-               [](std::size_t n) { return run_sph<Tube<sph::WendlandC4, with_switch>>(n, eta_c4); }});
+               [](std::size_t n) { return run_sph<Tube<sph::WendlandC4>>(n, eta_c4, with_switch); }});
   m.push_back({"sph", "sph-cubic-no-switch", sph_n,
-               [](std::size_t n) { return run_sph<Tube<sph::CubicSpline, no_switch>>(n, eta_m4); }});
+               [](std::size_t n) { return run_sph<Tube<sph::CubicSpline>>(n, eta_m4, no_switch); }});
   m.push_back({"sph", "sph-cubic-conductivity", sph_n,
-               [](std::size_t n) { return run_sph<Tube<sph::CubicSpline, with_conductivity>>(n, eta_m4); }});
+               [](std::size_t n) { return run_sph<Tube<sph::CubicSpline>>(n, eta_m4, with_conductivity, 1.0); }});
   return m;
 }
 

@@ -57,7 +57,7 @@ namespace {
 
 constexpr sph::Physics physics{.viscosity_switch = sph::ViscositySwitch::cullen_dehnen,
                                .energy = sph::EnergyForm::asymmetric};
-using Scene = sph::Scene<3, double, sph::CubicSpline, sph::IdealGas, physics, std::array<bool, 3>{true, true, true}>;
+using Scene = sph::Scene<3, double, sph::CubicSpline, sph::IdealGas, sph::fields_for(physics, true)>;
 using Store = Scene::Particles;
 
 double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
@@ -118,6 +118,7 @@ int measure(const Config& c) {
   box.periodic = {true, true, true};
 
   sph::Parameters<Scene> prm;
+  prm.physics = physics;
   prm.eos.gamma = 5.0 / 3.0;
   prm.h.eta = eta_for(c.neighbours);
   prm.force.viscosity = {1.0, 2.0, 0.01};

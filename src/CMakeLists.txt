@@ -1,7 +1,13 @@
 # What is compiled: the problem set-ups the programs share (src/problems, private headers), the
-# engine instances of the programs' scenes, and the programs themselves (src/apps).
+# engine instances of the programs' scenes (src/engine: library sph_engine), and the programs
+# themselves (src/apps).
 add_library(sph_problems INTERFACE)
 target_include_directories(sph_problems INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sph_problems INTERFACE sph::sph)
+
+# One translation unit per dimension (four kernels each), so that two cores build them in parallel.
+add_library(sph_engine STATIC engine/program_scenes_1d.cpp engine/program_scenes_2d.cpp engine/program_scenes_3d.cpp)
+target_include_directories(sph_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(sph_engine PUBLIC sph::sph PRIVATE sph_warnings)
 
 add_subdirectory(apps)

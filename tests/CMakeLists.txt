@@ -24,7 +24,7 @@ foreach(src IN LISTS SPH_TEST_SOURCES)
     continue()
   endif()
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE sph_catch_main sph::sph sph_problems sph_warnings)
+  target_link_libraries(${name} PRIVATE sph_catch_main sph::sph sph_problems sph_engine sph_warnings)
   target_compile_definitions(${name} PRIVATE
     SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SPH_BINARY_DIR="${PROJECT_BINARY_DIR}")
   if("io" IN_LIST needs)

@@ -3,24 +3,30 @@
 // they select (written into snapshots).
 #include <cstdio>
 #include <string>
+#include <string_view>
 
 #include "sph/core/errors.hpp"
 #include "sph/integrate/timestep.hpp"
+#include "sph/physics/options.hpp"
 #include "sph/physics/forces.hpp"
 #include "sph/physics/smoothing_length.hpp"
 #include "sph/physics/switches.hpp"
 
 namespace sph {
 
-/// Every runtime constant of a run.
+/// Every run-time constant of a run: the scheme (physics), the coefficients, the scene's own
+/// terms. validate() refuses values out of range and choices whose fields the scene does not
+/// store, naming the parameter and the field.
 template <class Scene>
 struct Parameters {
   using S = typename Scene::Scalar;
   typename Scene::Eos eos{};
+  Physics physics{};
   SmoothingLengthParams<S> h{};
-  ForceParams<S> force{};  ///< viscosity, conductivity, XSPH
+  ForceParams<S> force{};  ///< viscosity, conductivity (alpha_u > 0: on), XSPH (epsilon > 0: on)
   SwitchParams<S> switches{};
   TimestepParams<S> time{};
+  typename Scene::ExtraTermsTuple terms{};  ///< the scene's own terms (physics/pair_pass.hpp)
   /// Keep a copy of the state before each step; on an instability the engine returns to it
   /// (particles() and state() are then the last good step) before rethrowing. Off by default:
   /// the copy is a second particle store (as much memory again), and what a failed run must
@@ -35,11 +41,29 @@ struct Parameters {
     force.xsph.validate();
     switches.validate(force.viscosity.alpha);
     time.validate();
+    constexpr Fields F = Scene::fields;
+    const auto refuse = [](const char* what, std::string_view value, const char* fields) {
+      throw InputError(message("Parameters: ", what, " = ", value, " needs the particle field(s) ", fields,
+                               ", which this scene does not store (add them to the Scene's Fields)"));
+    };
+    const ViscositySwitch sw = physics.active_switch();
+    if (sw == ViscositySwitch::balsara && !F.velocity_gradients)
+      refuse("physics.viscosity_switch", name_of(sw), "divv, curlv (Fields::velocity_gradients)");
+    if (sw == ViscositySwitch::cullen_dehnen && !(F.alpha && F.velocity_gradients))
+      refuse("physics.viscosity_switch", name_of(sw), "alpha, divv, curlv (Fields::alpha, velocity_gradients)");
+    if (sw == ViscositySwitch::morris_monaghan && !(F.alpha && F.alpha_rate && F.velocity_gradients))
+      refuse("physics.viscosity_switch", name_of(sw),
+             "alpha, dalpha, divv, curlv (Fields::alpha, alpha_rate, velocity_gradients)");
+    if (physics.density == DensityMethod::continuity && !F.continuity)
+      refuse("physics.density", "continuity", "drho (Fields::continuity)");
+    if (force.xsph.epsilon > S(0) && !F.xsph)
+      refuse("force.xsph.epsilon", message(force.xsph.epsilon), "vxsph (Fields::xsph)");
+    if (force.conductivity.alpha_u > S(0) && !F.energy)
+      throw InputError(message("Parameters: force.conductivity.alpha_u = ", force.conductivity.alpha_u,
+                               " acts on u: it needs an EOS with an energy equation (", Scene::Eos::name, " has none)"));
   }
 };
 
-/// The viscosity model a run uses, by its name and settings, e.g.
-/// "Monaghan92 alpha=1 beta=2, Cullen-Dehnen 2010 switch"; "none" without viscosity.
 namespace detail {
 inline std::string short_number(double v) {
   char b[32];
@@ -50,7 +74,7 @@ inline std::string short_number(double v) {
 
 template <class Scene>
 std::string describe_viscosity(const Parameters<Scene>& prm) {
-  constexpr Physics ph = Scene::physics;
+  const Physics& ph = prm.physics;
   if (!ph.viscosity) return "none";
   const auto n = [](auto x) { return detail::short_number(double(x)); };
   const auto& v = prm.force.viscosity;

@@ -40,58 +40,23 @@ class Simulation {
   using Kernel = typename Scene::Kernel;
   using Finder = typename Scene::Finder;
   static constexpr int D = Scene::dim;
-  static constexpr Physics Ph = Scene::physics;
   static constexpr Fields F = Scene::fields;
-  static constexpr bool rate_alpha = Ph.viscosity_switch == ViscositySwitch::morris_monaghan && Ph.viscosity;
-  static constexpr bool cullen_dehnen = Ph.viscosity_switch == ViscositySwitch::cullen_dehnen && Ph.viscosity;
 
   /// Start a run: the particles need x, v, m, a positive h (any positive value: h is solved with
   /// the density when adaptive) and u > 0 for an EOS with energy. Density, h, forces and the
   /// first time step are computed here.
-  Simulation(P particles, Parameters<Scene> prm, Box<D, S> box)
-      : p_(std::move(particles)), prm_(prm), box_(box) {
-    validate_setup();
-    const SerialBelow serial(p_.size());
-    if constexpr (F.alpha) std::fill(p_.alpha.begin(), p_.alpha.end(), prm_.switches.alpha_initial);
-    if constexpr (F.alpha_rate) std::fill(p_.dalpha.begin(), p_.dalpha.end(), S(0));
-    if constexpr (F.velocity_gradients) {
-      std::fill(p_.divv.begin(), p_.divv.end(), S(0));
-      std::fill(p_.curlv.begin(), p_.curlv.end(), S(0));
-    }
-    finder_.build(p_, box_);
-    evaluate(S(0), true);
-    finish();
-    const auto ts = cfl_timestep(p_, vsig_, prm_.time, S(0));
-    state_.dt_next = double(ts.dt);
-    check_state(p_, state_.step, state_.time);
-    check_timestep(p_, ts, prm_.time.dt_min, vsig_, state_.step, state_.time);
-  }
+  Simulation(P particles, Parameters<Scene> prm, Box<D, S> box);
 
   /// Restart: every particle field as saved by a run of the same scene, and its RunState.
   /// Nothing is recomputed, so the run continues exactly as the saved one would have.
-  Simulation(P particles, Parameters<Scene> prm, Box<D, S> box, const RunState& state)
-      : p_(std::move(particles)), prm_(prm), box_(box), state_(state) {
-    validate_setup();
-    if (!(state_.dt_next > 0) || !std::isfinite(state_.dt_next))
-      throw InputError(message("Simulation restart: RunState dt_next = ", state_.dt_next,
-                               " (must be positive: the state was not saved by a running engine)"));
-  }
+  Simulation(P particles, Parameters<Scene> prm, Box<D, S> box, const RunState& state);
 
   /// One KDK step of the CFL size; returns the dt taken.
   S step() { return step_with(S(state_.dt_next), false, 0.0); }
 
   /// Step until time t exactly: the last step is shortened to land on t (and a step that would
   /// leave a sliver of less than one step is halved first).
-  void advance_to(double t) {
-    if (!(t >= state_.time))
-      throw InputError(message("Simulation::advance_to(", t, "): the run is already at t = ", state_.time));
-    while (state_.time < t) {
-      const double dt = state_.dt_next, remaining = t - state_.time;
-      if (dt >= remaining) step_with(S(remaining), true, t);
-      else if (2 * dt > remaining) step_with(S(0.5 * remaining), false, 0.0);
-      else step_with(S(dt), false, 0.0);
-    }
-  }
+  void advance_to(double t);
 
   const P& particles() const { return p_; }
   /// Mutable access (e.g. to perturb a state in a test); the next step uses what is there.
@@ -107,170 +72,28 @@ class Simulation {
   const std::vector<S>& signal_velocity() const { return vsig_; }
 
  private:
-  void validate_setup() {
-    prm_.validate();
-    for (int d = 0; d < D; ++d) {
-      if (!(box_.hi[d] > box_.lo[d]))
-        throw InputError(message("Simulation: box axis ", d, " has lo = ", box_.lo[d], " >= hi = ", box_.hi[d]));
-      if (box_.periodic[d] != Scene::periodic[d])
-        throw InputError(message("Simulation: box axis ", d, " is ", box_.periodic[d] ? "periodic" : "open",
-                                 " but the scene declares it ", Scene::periodic[d] ? "periodic" : "open"));
-    }
-    p_.validate("Simulation: initial particles");
-    if (p_.empty()) throw InputError("Simulation: no particles");
-    for (std::size_t i = 0; i < p_.size(); ++i) {
-      const auto c = static_cast<Eigen::Index>(i);
-      for (int d = 0; d < D; ++d) {
-        if (box_.periodic[d] && !(p_.x(d, c) >= box_.lo[d] && p_.x(d, c) < box_.hi[d]))
-          throw InputError(message("Simulation: particle ", i, " (id ", p_.id[i], ") x[", d, "] = ", p_.x(d, c),
-                                   " lies outside the periodic box [", box_.lo[d], ", ", box_.hi[d], ")"));
-        if (!box_.periodic[d] && !(p_.x(d, c) >= box_.lo[d] && p_.x(d, c) <= box_.hi[d]))
-          throw InputError(message("Simulation: particle ", i, " (id ", p_.id[i], ") x[", d, "] = ", p_.x(d, c),
-                                   " lies outside the box [", box_.lo[d], ", ", box_.hi[d],
-                                   "] (an open axis still bounds the domain: make the box large enough)"));
-      }
-      if constexpr (F.energy)
-        if (!(p_.u[i] > S(0)))
-          throw InputError(message("Simulation: particle ", i, " (id ", p_.id[i], ") field 'u' is ", p_.u[i],
-                                   ": the ", Scene::Eos::name,
-                                   " EOS needs u > 0 (give a cold medium a small positive u)"));
-    }
-  }
+  void validate_setup();
 
-  S step_with(S dt, bool landing, double t_land) {
-    if (!(dt > S(0)) || !std::isfinite(dt))
-      throw InstabilityError(message("step ", state_.step + 1, " (t = ", state_.time, "): time step dt = ", dt,
-                                     " is not positive and finite"));
-    const SerialBelow serial(p_.size());
-    if (prm_.keep_last_good) {
-      backup_ = p_;
-      backup_state_ = state_;
-    }
-    try {
-      kick<rate_alpha>(p_, S(0.5) * dt);
-      drift(p_, dt, box_);
-      check_drift(p_, box_, state_.step + 1, state_.time);
-      finder_.build(p_, box_);  // may reorder the store: from here on, indices are the new ones
-      half_.save(p_);
-      kick<rate_alpha>(p_, S(0.5) * dt);  // predicted v*, u*, alpha*, rho* at the end of the step
-      if constexpr (cullen_dehnen) {
-        divv_prev_.assign(p_.divv.begin(), p_.divv.end());
-        alpha_prev_.assign(p_.alpha.begin(), p_.alpha.end());
-      }
-      evaluate(dt, false, true);
-      for (int c = 0;; ++c) {
-        const bool check = c < prm_.time.max_corrections && prm_.time.velocity_tolerance > S(0);
-        if (!check) {
-          half_.kick_from(p_, S(0.5) * dt);
-          break;
-        }
-        if (!half_.kick_from(p_, S(0.5) * dt, prm_.time.velocity_tolerance, vsig_)) break;
-        ++state_corrections_;
-        evaluate(dt, false);  // the forces again, with the corrected v, u, alpha, rho
-      }
-      release(divv_prev_);  // needed by the evaluations of this step only
-      release(alpha_prev_);
-      finish();
-      ++state_.step;
-      state_.time = landing ? t_land : state_.time + double(dt);
-      state_.dt = double(dt);
-      const auto ts = cfl_timestep(p_, vsig_, prm_.time, S(state_.dt_next));
-      state_.dt_next = double(ts.dt);
-      check_state(p_, state_.step, state_.time);
-      check_timestep(p_, ts, prm_.time.dt_min, vsig_, state_.step, state_.time);
-    } catch (const Error&) {
-      if (prm_.keep_last_good) {
-        p_ = backup_;
-        state_ = backup_state_;
-      }
-      throw;
-    }
-    return dt;
-  }
+  S step_with(S dt, bool landing, double t_land);
 
   /// Density (+ h), EOS, switches and forces of the current positions and predicted velocities.
   /// first_of_step: the positions are new (not a correction), so h may be predicted.
-  void evaluate(S dt, bool initial, bool first_of_step = false) {
-    density_pass(initial, first_of_step ? dt : S(0));
-    finder_.refit_h(p_.h);
-    apply_eos(prm_.eos, p_);
-    update_switches(dt, initial);
-    compute_forces<Kernel, Ph>(p_, finder_, prm_.force, vsig_);
-  }
+  void evaluate(S dt, bool initial, bool first_of_step = false);
 
-  void density_pass(bool initial, S predict_dt) {
-    constexpr bool continuity = Ph.density == DensityMethod::continuity;
-    constexpr bool gradients = F.velocity_gradients || F.continuity;
-    auto rates = [this](Index i, const auto& cache, S h) {
-      if constexpr (continuity) p_.omega[i] = S(1);
-      if constexpr (gradients) {
-        const auto vg = velocity_gradient_sums<Kernel>(cache, p_.v.data(), i, h);
-        if constexpr (F.velocity_gradients) {
-          p_.divv[i] = vg.divergence(p_.omega[i], p_.rho[i]);
-          p_.curlv[i] = vg.curl_norm(p_.omega[i], p_.rho[i]);
-        }
-        // D rho_i/Dt = sum_j m_j v_ij . grad_i W_ij(h_i) (continuity.hpp) is the divergence sum
-        if constexpr (F.continuity) p_.drho[i] = vg.div;
-      }
-    };
-    if (Ph.adaptive_h && (!continuity || initial)) {
-      // Start h from the continuity equation's prediction over the step, dh/dt = h (div v)/D
-      // with div v of the step before (when stored): one Newton iteration fewer than from h.
-      solve_density_h<Kernel>(p_, finder_, prm_.h, rates, [&](Index i) {
-        if constexpr (F.velocity_gradients) {
-          const S f = S(1) + predict_dt * p_.divv[i] / S(D);
-          return p_.h[i] * std::clamp(f, S(0.8), S(1.25));
-        } else {
-          return p_.h[i];
-        }
-      });
-      return;
-    }
-    if (continuity && !initial) {
-      for (std::size_t i = 0; i < p_.size(); ++i)
-        if (!(p_.rho[i] > S(0)) || !std::isfinite(p_.rho[i]))
-          detail::instability(p_, i, state_.step + 1, state_.time,
-                              message("density rho = ", p_.rho[i],
-                                      " (predicted by the continuity equation) is not positive"));
-      if constexpr (Ph.adaptive_h)
-        for (std::size_t i = 0; i < p_.size(); ++i) p_.h[i] = h_of_rho<D>(p_.m[i], p_.rho[i], prm_.h.eta);
-      gather_pass<Kernel>(p_, finder_, rates);
-      return;
-    }
-    // fixed h, density by summation
-    gather_pass<Kernel>(p_, finder_, [&](Index i, const auto& cache, S h) {
-      S rho = 0;
-      for (const auto& e : cache) rho += e.m * Kernel::W(e.r, h);
-      p_.rho[i] = rho;
-      p_.omega[i] = S(1);
-      rates(i, cache, h);
-    });
+  /// The rates a kick advances besides v and u under this run's choices.
+  KickRates rates() const {
+    return {prm_.physics.rates_alpha(), prm_.physics.density == DensityMethod::continuity};
   }
+  bool cullen_dehnen() const { return prm_.physics.active_switch() == ViscositySwitch::cullen_dehnen; }
 
-  void update_switches(S dt, bool initial) {
-    if constexpr (rate_alpha) {
-      for (std::size_t i = 0; i < p_.size(); ++i)
-        p_.dalpha[i] = morris_monaghan_rate(p_.alpha[i], p_.divv[i], p_.cs[i], p_.h[i], prm_.switches.alpha_min,
-                                            prm_.force.viscosity.alpha, prm_.switches.sigma);
-    }
-    if constexpr (cullen_dehnen) {
-      if (initial) return;
-      for (std::size_t i = 0; i < p_.size(); ++i)
-        p_.alpha[i] = cullen_dehnen_alpha(alpha_prev_[i], p_.divv[i], divv_prev_[i], p_.curlv[i], p_.cs[i], p_.h[i],
-                                          Kernel::support * p_.h[i], dt, prm_.force.viscosity.alpha,
-                                          prm_.switches.sigma);
-    }
-    (void)dt;
-    (void)initial;
-  }
+  void density_pass(bool initial, S predict_dt);
+
+  /// The switches' per-particle coefficients, before the force pass (switches.hpp).
+  void update_switches(S dt, bool initial);
 
   /// Make the stored state consistent after the final kick: h from an evolved density, p and c
   /// from the final rho and u.
-  void finish() {
-    if constexpr (Ph.density == DensityMethod::continuity && Ph.adaptive_h)
-      for (std::size_t i = 0; i < p_.size(); ++i) p_.h[i] = h_of_rho<D>(p_.m[i], p_.rho[i], prm_.h.eta);
-    apply_eos(prm_.eos, p_);
-  }
+  void finish();
 
   P p_;
   Parameters<Scene> prm_;
@@ -280,9 +103,222 @@ class Simulation {
   std::vector<S> vsig_;
   WorkVector<S> divv_prev_, alpha_prev_;  // Cullen-Dehnen: div v and alpha before the step
   std::int64_t state_corrections_ = 0;
-  HalfStep<rate_alpha, P> half_{};
+  HalfStep<P> half_{};
   P backup_{};
   RunState backup_state_{};
 };
+
+// ---- the members that do the work, out of the class: compiled once per scene in the engine
+// library (explicit instantiation), not in every program that includes this header --------
+
+template <class Scene>
+Simulation<Scene>::Simulation(P particles, Parameters<Scene> prm, Box<D, S> box)
+    : p_(std::move(particles)), prm_(prm), box_(box) {
+  validate_setup();
+  const SerialBelow serial(p_.size());
+  if constexpr (F.alpha)
+    std::fill(p_.alpha.begin(), p_.alpha.end(), prm_.physics.evolves_alpha() ? prm_.switches.alpha_initial
+                                        : prm_.physics.viscosity ? prm_.force.viscosity.alpha : S(0));
+  if constexpr (F.alpha_rate) std::fill(p_.dalpha.begin(), p_.dalpha.end(), S(0));
+  if constexpr (F.velocity_gradients) {
+    std::fill(p_.divv.begin(), p_.divv.end(), S(0));
+    std::fill(p_.curlv.begin(), p_.curlv.end(), S(0));
+  }
+  finder_.build(p_, box_);
+  evaluate(S(0), true);
+  finish();
+  const auto ts = cfl_timestep(p_, vsig_, prm_.time, S(0));
+  state_.dt_next = double(ts.dt);
+  check_state(p_, state_.step, state_.time);
+  check_timestep(p_, ts, prm_.time.dt_min, vsig_, state_.step, state_.time);
+}
+
+template <class Scene>
+Simulation<Scene>::Simulation(P particles, Parameters<Scene> prm, Box<D, S> box, const RunState& state)
+    : p_(std::move(particles)), prm_(prm), box_(box), state_(state) {
+  validate_setup();
+  if (!(state_.dt_next > 0) || !std::isfinite(state_.dt_next))
+    throw InputError(message("Simulation restart: RunState dt_next = ", state_.dt_next,
+                             " (must be positive: the state was not saved by a running engine)"));
+}
+
+template <class Scene>
+void Simulation<Scene>::advance_to(double t) {
+  if (!(t >= state_.time))
+    throw InputError(message("Simulation::advance_to(", t, "): the run is already at t = ", state_.time));
+  while (state_.time < t) {
+    const double dt = state_.dt_next, remaining = t - state_.time;
+    if (dt >= remaining) step_with(S(remaining), true, t);
+    else if (2 * dt > remaining) step_with(S(0.5 * remaining), false, 0.0);
+    else step_with(S(dt), false, 0.0);
+  }
+}
+
+template <class Scene>
+void Simulation<Scene>::validate_setup() {
+  prm_.validate();
+  for (int d = 0; d < D; ++d) {
+    if (!(box_.hi[d] > box_.lo[d]))
+      throw InputError(message("Simulation: box axis ", d, " has lo = ", box_.lo[d], " >= hi = ", box_.hi[d]));
+  }
+  p_.validate("Simulation: initial particles");
+  if (p_.empty()) throw InputError("Simulation: no particles");
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    const auto c = static_cast<Eigen::Index>(i);
+    for (int d = 0; d < D; ++d) {
+      if (box_.periodic[d] && !(p_.x(d, c) >= box_.lo[d] && p_.x(d, c) < box_.hi[d]))
+        throw InputError(message("Simulation: particle ", i, " (id ", p_.id[i], ") x[", d, "] = ", p_.x(d, c),
+                                 " lies outside the periodic box [", box_.lo[d], ", ", box_.hi[d], ")"));
+      if (!box_.periodic[d] && !(p_.x(d, c) >= box_.lo[d] && p_.x(d, c) <= box_.hi[d]))
+        throw InputError(message("Simulation: particle ", i, " (id ", p_.id[i], ") x[", d, "] = ", p_.x(d, c),
+                                 " lies outside the box [", box_.lo[d], ", ", box_.hi[d],
+                                 "] (an open axis still bounds the domain: make the box large enough)"));
+    }
+    if constexpr (F.energy)
+      if (!(p_.u[i] > S(0)))
+        throw InputError(message("Simulation: particle ", i, " (id ", p_.id[i], ") field 'u' is ", p_.u[i],
+                                 ": the ", Scene::Eos::name,
+                                 " EOS needs u > 0 (give a cold medium a small positive u)"));
+  }
+}
+
+template <class Scene>
+typename Simulation<Scene>::S Simulation<Scene>::step_with(S dt, bool landing, double t_land) {
+  if (!(dt > S(0)) || !std::isfinite(dt))
+    throw InstabilityError(message("step ", state_.step + 1, " (t = ", state_.time, "): time step dt = ", dt,
+                                   " is not positive and finite"));
+  const SerialBelow serial(p_.size());
+  if (prm_.keep_last_good) {
+    backup_ = p_;
+    backup_state_ = state_;
+  }
+  try {
+    kick(p_, S(0.5) * dt, rates());
+    drift(p_, dt, box_);
+    check_drift(p_, box_, state_.step + 1, state_.time);
+    finder_.build(p_, box_);  // may reorder the store: from here on, indices are the new ones
+    half_.save(p_, rates());
+    kick(p_, S(0.5) * dt, rates());  // predicted v*, u*, alpha*, rho* at the end of the step
+    if constexpr (F.alpha && F.velocity_gradients)
+      if (cullen_dehnen()) {
+        divv_prev_.assign(p_.divv.begin(), p_.divv.end());
+        alpha_prev_.assign(p_.alpha.begin(), p_.alpha.end());
+      }
+    evaluate(dt, false, true);
+    for (int c = 0;; ++c) {
+      const bool check = c < prm_.time.max_corrections && prm_.time.velocity_tolerance > S(0);
+      if (!check) {
+        half_.kick_from(p_, S(0.5) * dt);
+        break;
+      }
+      if (!half_.kick_from(p_, S(0.5) * dt, prm_.time.velocity_tolerance, vsig_)) break;
+      ++state_corrections_;
+      evaluate(dt, false);  // the forces again, with the corrected v, u, alpha, rho
+    }
+    release(divv_prev_);  // needed by the evaluations of this step only
+    release(alpha_prev_);
+    finish();
+    ++state_.step;
+    state_.time = landing ? t_land : state_.time + double(dt);
+    state_.dt = double(dt);
+    const auto ts = cfl_timestep(p_, vsig_, prm_.time, S(state_.dt_next));
+    state_.dt_next = double(ts.dt);
+    check_state(p_, state_.step, state_.time);
+    check_timestep(p_, ts, prm_.time.dt_min, vsig_, state_.step, state_.time);
+  } catch (const Error&) {
+    if (prm_.keep_last_good) {
+      p_ = backup_;
+      state_ = backup_state_;
+    }
+    throw;
+  }
+  return dt;
+}
+
+template <class Scene>
+void Simulation<Scene>::evaluate(S dt, bool initial, bool first_of_step) {
+  density_pass(initial, first_of_step ? dt : S(0));
+  finder_.refit_h(p_.h);
+  apply_eos(prm_.eos, p_);
+  update_switches(dt, initial);
+  ForceScratch<S> scratch;  // per evaluation: its memory is returned after the pass
+  compute_forces<Kernel>(p_, finder_, prm_.physics, prm_.force, vsig_, scratch, prm_.terms);
+}
+
+template <class Scene>
+void Simulation<Scene>::density_pass(bool initial, S predict_dt) {
+  const bool continuity = prm_.physics.density == DensityMethod::continuity;
+  const bool gradients = prm_.physics.needs_velocity_gradients() || continuity;
+  auto rates = [this, continuity, gradients](Index i, const auto& cache, S h) {
+    if (continuity) p_.omega[i] = S(1);
+    if (!gradients) return;
+    const auto vg = velocity_gradient_sums<Kernel>(cache, p_.v.data(), i, h);
+    if constexpr (F.velocity_gradients) {
+      p_.divv[i] = vg.divergence(p_.omega[i], p_.rho[i]);
+      p_.curlv[i] = vg.curl_norm(p_.omega[i], p_.rho[i]);
+    }
+    // D rho_i/Dt = sum_j m_j v_ij . grad_i W_ij(h_i) (continuity.hpp) is the divergence sum
+    if constexpr (F.continuity)
+      if (continuity) p_.drho[i] = vg.div;
+  };
+  if (prm_.physics.adaptive_h && (!continuity || initial)) {
+    // Start h from the continuity equation's prediction over the step, dh/dt = h (div v)/D
+    // with div v of the step before (when stored): one Newton iteration fewer than from h.
+    solve_density_h<Kernel>(p_, finder_, prm_.h, rates, [&](Index i) {
+      if constexpr (F.velocity_gradients) {
+        const S f = S(1) + predict_dt * p_.divv[i] / S(D);
+        return p_.h[i] * std::clamp(f, S(0.8), S(1.25));
+      } else {
+        return p_.h[i];
+      }
+    });
+    return;
+  }
+  if (continuity && !initial) {
+    for (std::size_t i = 0; i < p_.size(); ++i)
+      if (!(p_.rho[i] > S(0)) || !std::isfinite(p_.rho[i]))
+        detail::instability(p_, i, state_.step + 1, state_.time,
+                            message("density rho = ", p_.rho[i],
+                                    " (predicted by the continuity equation) is not positive"));
+    if (prm_.physics.adaptive_h)
+      for (std::size_t i = 0; i < p_.size(); ++i) p_.h[i] = h_of_rho<D>(p_.m[i], p_.rho[i], prm_.h.eta);
+    gather_pass<Kernel>(p_, finder_, rates);
+    return;
+  }
+  // fixed h, density by summation
+  gather_pass<Kernel>(p_, finder_, [&](Index i, const auto& cache, S h) {
+    S rho = 0;
+    for (const auto& e : cache) rho += e.m * Kernel::W(e.r, h);
+    p_.rho[i] = rho;
+    p_.omega[i] = S(1);
+    rates(i, cache, h);
+  });
+}
+
+template <class Scene>
+void Simulation<Scene>::update_switches(S dt, bool initial) {
+  if constexpr (F.alpha && F.alpha_rate && F.velocity_gradients) {
+    if (prm_.physics.rates_alpha())
+      for (std::size_t i = 0; i < p_.size(); ++i)
+        p_.dalpha[i] = morris_monaghan_rate(p_.alpha[i], p_.divv[i], p_.cs[i], p_.h[i], prm_.switches.alpha_min,
+                                            prm_.force.viscosity.alpha, prm_.switches.sigma);
+  }
+  if constexpr (F.alpha && F.velocity_gradients) {
+    if (cullen_dehnen() && !initial)
+      for (std::size_t i = 0; i < p_.size(); ++i)
+        p_.alpha[i] = cullen_dehnen_alpha(alpha_prev_[i], p_.divv[i], divv_prev_[i], p_.curlv[i], p_.cs[i],
+                                          p_.h[i], Kernel::support * p_.h[i], dt, prm_.force.viscosity.alpha,
+                                          prm_.switches.sigma);
+  }
+  (void)dt;
+  (void)initial;
+}
+
+template <class Scene>
+void Simulation<Scene>::finish() {
+  if (prm_.physics.density == DensityMethod::continuity && prm_.physics.adaptive_h)
+    for (std::size_t i = 0; i < p_.size(); ++i) p_.h[i] = h_of_rho<D>(p_.m[i], p_.rho[i], prm_.h.eta);
+  apply_eos(prm_.eos, p_);
+}
 
 }  // namespace sph

@@ -42,7 +42,7 @@ int run(const HydroFlags& f, const GreshoFlags& gf) {
   using S = typename Scene::Scalar;
   const auto wall0 = std::chrono::steady_clock::now();
   const double t_end = f.t_end.value_or(1.0);
-  const Parameters<Scene> prm = make_parameters<Scene>(f);
+  const Parameters<Scene> prm = make_parameters<Scene>(f, Physics{.energy = EnergyForm::asymmetric});
   Box<2, S> box;
   box.periodic = {true, true};
   const Vec<2, S> centre(S(0.5), S(0.5));
@@ -50,7 +50,7 @@ int run(const HydroFlags& f, const GreshoFlags& gf) {
   std::map<std::string, std::string> params{{"Flags:--n", std::to_string(gf.n)}, {"Flags:--ics", gf.ics},
                                             {"Run:t_end", message(t_end)}};
   if (gf.ics == "glass") params["Flags:--seed"] = std::to_string(gf.seed);
-  io::SnapshotMeta meta = make_meta<Scene>(program, f, box, params);
+  io::SnapshotMeta meta = make_meta<Scene>(program, f, prm, box, params);
 
   std::optional<Simulation<Scene>> sim;
   bool restarted = false;
@@ -187,9 +187,8 @@ int main(int argc, char** argv) {
   if (auto e = check_hydro_flags(f)) return flag_error(program, *e);
   set_threads(f);
   try {
-    return with_choices<Physics{.energy = EnergyForm::asymmetric}>(
-        f, [&]<template <int, class> class K, Physics Ph>(KernelTag<K>, PhysicsTag<Ph>) {
-          using Scene = sph::Scene<2, double, K, IdealGas, Ph, std::array<bool, 2>{true, true}, Octree>;
+    return with_kernel(f, [&]<template <int, class> class K>(KernelTag<K>) {
+          using Scene = programs::ProgramScene<2, K>;
           return run<Scene>(f, gf);
         });
   } catch (const InstabilityError& e) {

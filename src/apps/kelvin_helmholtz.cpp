@@ -54,7 +54,7 @@ int run(const HydroFlags& f, const KhFlags& kf) {
   if (!(fit_to > fit_from))
     return flag_error(program, {"--fit-to", message("the fit window [", fit_from, ", ", fit_to, "] is empty")});
   const scenes::KelvinHelmholtzSetup setup;
-  const Parameters<Scene> prm = make_parameters<Scene>(f);
+  const Parameters<Scene> prm = make_parameters<Scene>(f, Physics{.energy = EnergyForm::asymmetric});
   const scenes::ShearMode mode = setup.linear_mode(f.gamma);
   Box<2, S> box;
   box.periodic = {true, true};
@@ -66,7 +66,7 @@ int run(const HydroFlags& f, const KhFlags& kf) {
                                             {"KH:amplitude", message(setup.amplitude)},
                                             {"KH:wavelength", message(setup.wavelength)},
                                             {"Run:t_end", message(t_end)}};
-  const io::SnapshotMeta meta = make_meta<Scene>(program, f, box, params);
+  const io::SnapshotMeta meta = make_meta<Scene>(program, f, prm, box, params);
 
   // The set-up is cheap: built even on a restart, for the initial totals.
   auto kh = scenes::kelvin_helmholtz<Scene>(setup, int(kf.n), prm.eos, f.eta_value());
@@ -174,9 +174,8 @@ int main(int argc, char** argv) {
   if (auto e = check_hydro_flags(f)) return flag_error(program, *e);
   set_threads(f);
   try {
-    return with_choices<Physics{.energy = EnergyForm::asymmetric}>(
-        f, [&]<template <int, class> class K, Physics Ph>(KernelTag<K>, PhysicsTag<Ph>) {
-          using Scene = sph::Scene<2, double, K, IdealGas, Ph, std::array<bool, 2>{true, true}, Octree>;
+    return with_kernel(f, [&]<template <int, class> class K>(KernelTag<K>) {
+          using Scene = programs::ProgramScene<2, K>;
           return run<Scene>(f, kf);
         });
   } catch (const InstabilityError& e) {

@@ -80,7 +80,7 @@ int run(const HydroFlags& f, const SedovFlags& sf) {
   Box<D, S> box;
   box.periodic = periodic_all<D>();
   const scenes::SedovSetup setup;
-  const Parameters<Scene> prm = make_parameters<Scene>(f);
+  const Parameters<Scene> prm = make_parameters<Scene>(f, Physics{.energy = EnergyForm::asymmetric});
   const analytic::SedovTaylor exact(D, f.gamma, setup.E, setup.rho0);
 
   std::map<std::string, std::string> params{{"Flags:--dim", std::to_string(D)},
@@ -91,7 +91,7 @@ int run(const HydroFlags& f, const SedovFlags& sf) {
                                             {"Sedov:p0", message(setup.p0)},
                                             {"Run:t_end", message(t_end)}};
   if (sf.ics == "glass") params["Flags:--seed"] = std::to_string(sf.seed);
-  const io::SnapshotMeta meta = make_meta<Scene>(program, f, box, params);
+  const io::SnapshotMeta meta = make_meta<Scene>(program, f, prm, box, params);
 
   std::optional<Simulation<Scene>> sim;
   bool restarted = false;
@@ -197,9 +197,8 @@ int run_dim(const HydroFlags& f, const SedovFlags& sf) {
   // The asymmetric energy equation (Springel & Hernquist 2002): the symmetric one can cool a cold
   // particle next to a hot one below u = 0 (its neighbour's pressure enters its du/dt), which
   // the cold ambient gas of the blast does within a few steps.
-  return with_choices<Physics{.energy = EnergyForm::asymmetric}>(
-      f, [&]<template <int, class> class K, Physics Ph>(KernelTag<K>, PhysicsTag<Ph>) {
-        using Scene = sph::Scene<D, double, K, IdealGas, Ph, periodic_all<D>(), Octree>;
+  return with_kernel(f, [&]<template <int, class> class K>(KernelTag<K>) {
+        using Scene = programs::ProgramScene<D, K>;
         return run<Scene>(f, sf);
       });
 }

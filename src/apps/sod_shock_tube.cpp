@@ -158,7 +158,7 @@ int run(const HydroFlags& f, const TubeFlags& tf, Parameters<Scene> prm) {
                                             {"Run:t_end", message(t_end)}};
   Box<D, double> box;
   for (int d = 0; d < D; ++d) box.lo[d] = double(tube.box.lo[d]), box.hi[d] = double(tube.box.hi[d]), box.periodic[d] = true;
-  const io::SnapshotMeta meta = make_meta<Scene>(program, f, box, params);
+  const io::SnapshotMeta meta = make_meta<Scene>(program, f, prm, box, params);
 
   std::optional<Simulation<Scene>> sim;
   bool restarted = false;
@@ -229,9 +229,9 @@ int run(const HydroFlags& f, const TubeFlags& tf, Parameters<Scene> prm) {
 template <int D>
 int run_dim(const HydroFlags& f, const TubeFlags& tf) {
   using Def = scenes::ShockTubeDefaults;
-  return with_choices<Def::physics>(f, [&]<template <int, class> class K, Physics Ph>(KernelTag<K>, PhysicsTag<Ph>) {
-    using Scene = sph::Scene<D, double, K, IdealGas, Ph, periodic_all<D>(), Octree>;
-    Parameters<Scene> prm = make_parameters<Scene>(f);
+  return with_kernel(f, [&]<template <int, class> class K>(KernelTag<K>) {
+    using Scene = programs::ProgramScene<D, K>;
+    Parameters<Scene> prm = make_parameters<Scene>(f, Def::physics);
     const auto d = Def::parameters(f.gamma);  // the tuned viscosity and switch constants
     prm.force.viscosity = d.force.viscosity;
     prm.switches = d.switches;
@@ -249,8 +249,8 @@ int main(int argc, char** argv) {
   const std::string def_kernel = Def::Scene::Kernel::name;
   f.kernel = def_kernel == "cubic-spline" ? "cubic" : def_kernel;
   f.viscosity = !Def::physics.viscosity ? "off" : Def::physics.viscosity_switch == ViscositySwitch::none ? "monaghan" : "switch";
-  f.conductivity = Def::physics.conductivity ? double(Def::parameters(scenes::sod_gamma).force.conductivity.alpha_u) : 0.0;
-  f.xsph = Def::physics.xsph ? Def::xsph_epsilon : 0.0;
+  f.conductivity = double(Def::parameters(scenes::sod_gamma).force.conductivity.alpha_u);
+  f.xsph = Def::xsph_epsilon;
   f.gamma = scenes::sod_gamma;
   f.t_end = 0.2;
   TubeFlags tf;
@@ -258,7 +258,8 @@ int main(int argc, char** argv) {
   app.get_option("--eta")->description(
       "h = eta (m/rho)^(1/D) (default: 1.0 cubic, 1.1 gaussian, 1.7 wendland-c2 and wendland-c4)");
   app.get_option("--viscosity")
-      ->description("artificial viscosity: off | monaghan (alpha = 1, beta = 2) | switch (Morris & Monaghan 1997)");
+      ->description("artificial viscosity: off | monaghan (alpha = 1, beta = 2) | switch (Morris & Monaghan 1997) | balsara | "
+                   "morris-monaghan | cullen-dehnen");
   app.add_option("--dim", tf.dim, "dimension: 1 or 3")->check(CLI::IsMember({1, 3}))->capture_default_str();
   app.add_option("--particles", tf.particles, "particles in the tube x in [-0.5, 0.5]")->capture_default_str();
   app.add_option("--left", tf.left_text, "left state RHO,V,P (default Sod: 1,0,1)");

@@ -29,6 +29,7 @@
 #include "sph/core/errors.hpp"
 #include "sph/kernels/cubic_spline.hpp"
 #include "sph/physics/eos.hpp"
+#include "engine/program_scenes.hpp"
 #include "sph/scene.hpp"
 #include "sph/simulation.hpp"
 
@@ -249,14 +250,15 @@ ShockTube<Scene> shock_tube_3d(Primitive left, Primitive right, int nx_left, int
 ///   density by summation with adaptive h and grad-h terms, Courant factor 0.3.
 struct ShockTubeDefaults {
   static constexpr Physics physics{.viscosity_switch = ViscositySwitch::morris_monaghan,
-                                   .xsph = true,
                                    .energy = EnergyForm::asymmetric};
-  using Scene = sph::Scene<1, double, CubicSpline, IdealGas, physics, std::array<bool, 1>{true}>;
+  /// The programs' 1-D scene with the cubic spline (compiled once in the engine library).
+  using Scene = programs::ProgramScene<1, CubicSpline>;
   static constexpr double eta = 1.0;
   static constexpr double xsph_epsilon = 1.0;
 
   static Parameters<Scene> parameters(double gamma) {
     Parameters<Scene> prm;
+    prm.physics = physics;
     prm.eos.gamma = gamma;
     prm.h.eta = eta;
     prm.force.viscosity = {1.0, 2.0, 0.01};

@@ -74,15 +74,8 @@ struct GlassReport {
 
 namespace detail {
 
-template <int D>
-constexpr std::array<bool, D> all_periodic() {
-  std::array<bool, D> a{};
-  a.fill(true);
-  return a;
-}
-
 template <int D, class S>
-using GlassScene = Scene<D, S, CubicSpline, Isothermal, Physics{.viscosity = false}, all_periodic<D>(), Octree>;
+using GlassScene = Scene<D, S, CubicSpline, Isothermal>;
 
 /// A double uniform in [0, 1) from the top 53 bits of one draw.
 inline double unit_draw(std::mt19937_64& g) { return double(g() >> 11) * 0x1.0p-53; }
@@ -144,6 +137,7 @@ VecArray<D, S> glass(const Box<D, S>& box, std::size_t n, const GlassParams& prm
   Parameters<Sc> par;
   par.eos.c0 = S(1);
   par.h.eta = S(prm.eta);
+  par.physics.viscosity = false;
   par.keep_last_good = false;
   Simulation<Sc> sim(std::move(p), par, box);
   GlassReport rep;

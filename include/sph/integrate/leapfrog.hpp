@@ -15,19 +15,27 @@
 
 namespace sph {
 
-/// kick: q += dt dq/dt for v, u (when stored), rho (continuity) and, if RateAlpha (alpha is
-/// evolved by an equation for D alpha/Dt, not set directly by the switch), alpha.
-template <bool RateAlpha, class P>
-void kick(P& p, typename P::Scalar dt) {
+/// What a kick advances besides v (and u when stored): alpha when it evolves by an equation
+/// for D alpha/Dt (not set directly by its switch), rho when it evolves by the continuity equation.
+struct KickRates {
+  bool alpha = false;
+  bool rho = false;
+};
+
+/// kick: q += dt dq/dt for v, u (when stored) and the rates `r` names.
+template <class P>
+void kick(P& p, typename P::Scalar dt, KickRates r) {
   constexpr Fields F = P::fields;
-  static_assert(!RateAlpha || (F.alpha && F.alpha_rate), "alpha or its rate is not stored");
   p.v += dt * p.a;
   const std::size_t n = p.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    if constexpr (F.energy) p.u[i] += dt * p.du[i];
-    if constexpr (RateAlpha) p.alpha[i] += dt * p.dalpha[i];
-    if constexpr (F.continuity) p.rho[i] += dt * p.drho[i];
-  }
+  if constexpr (F.energy)
+    for (std::size_t i = 0; i < n; ++i) p.u[i] += dt * p.du[i];
+  if constexpr (F.alpha && F.alpha_rate)
+    if (r.alpha)
+      for (std::size_t i = 0; i < n; ++i) p.alpha[i] += dt * p.dalpha[i];
+  if constexpr (F.continuity)
+    if (r.rho)
+      for (std::size_t i = 0; i < n; ++i) p.rho[i] += dt * p.drho[i];
 }
 
 /// drift: r += dt (v + dv_xsph), mapped back into the box along periodic axes.
@@ -44,18 +52,22 @@ void drift(P& p, typename P::Scalar dt, const Box<P::dim, typename P::Scalar>& b
 }
 
 /// The half-step values a KDK step keeps while the forces of the new positions are computed.
-template <bool RateAlpha, class P>
+template <class P>
 struct HalfStep {
   using S = typename P::Scalar;
   VecArray<P::dim, S> v;
   std::vector<S> u, alpha, rho;
+  KickRates rates;
 
-  void save(const P& p) {
+  void save(const P& p, KickRates r) {
     constexpr Fields F = P::fields;
+    rates = r;
     v = p.v;
     if constexpr (F.energy) u = p.u;
-    if constexpr (RateAlpha) alpha = p.alpha;
-    if constexpr (F.continuity) rho = p.rho;
+    if constexpr (F.alpha && F.alpha_rate)
+      if (r.alpha) alpha = p.alpha;
+    if constexpr (F.continuity)
+      if (r.rho) rho = p.rho;
   }
   /// q = q_half + dt dq/dt.
   void kick_from(P& p, S dt) const {
@@ -79,11 +91,15 @@ struct HalfStep {
  private:
   void kick_scalars(P& p, S dt) const {
     constexpr Fields F = P::fields;
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      if constexpr (F.energy) p.u[i] = u[i] + dt * p.du[i];
-      if constexpr (RateAlpha) p.alpha[i] = alpha[i] + dt * p.dalpha[i];
-      if constexpr (F.continuity) p.rho[i] = rho[i] + dt * p.drho[i];
-    }
+    const std::size_t n = p.size();
+    if constexpr (F.energy)
+      for (std::size_t i = 0; i < n; ++i) p.u[i] = u[i] + dt * p.du[i];
+    if constexpr (F.alpha && F.alpha_rate)
+      if (rates.alpha)
+        for (std::size_t i = 0; i < n; ++i) p.alpha[i] = alpha[i] + dt * p.dalpha[i];
+    if constexpr (F.continuity)
+      if (rates.rho)
+        for (std::size_t i = 0; i < n; ++i) p.rho[i] = rho[i] + dt * p.drho[i];
   }
 };
 

@@ -7,6 +7,17 @@
 //   D v_i/Dt = - sum_j m_j (p_j/rho_j^2 + p_i/rho_i^2) grad_i W_ij.
 // Both kernel gradients point along r_ij, so each pair force is central and antisymmetric:
 // linear and angular momentum are conserved by construction.
+//
+// PressureTerm (a pair term, physics/pair_pass.hpp) applies this with the pressure work of
+// energy.hpp, and gives the pair's signal velocity for the Courant condition (viscosity.hpp).
+#include <algorithm>
+#include <cstddef>
+
+#include "sph/physics/energy.hpp"
+#include "sph/physics/options.hpp"
+#include "sph/physics/pair_pass.hpp"
+#include "sph/physics/viscosity.hpp"
+
 namespace sph {
 
 /// The radial coefficient of particle j's pressure force on i: a_i += coeff * r_ij/|r_ij|, with
@@ -21,5 +32,28 @@ template <class S>
 S pressure_over_rho2(S p, S rho, S omega) {
   return p / (omega * rho * rho);
 }
+
+/// The pressure force and pressure work of a pair, and its signal velocity
+///   v_sig,ij = c_i + c_j - beta min(0, w_ij) (at least 2 c_i per particle).
+/// Reads P = p/(Omega rho^2) (the pass's work array), m, c.
+template <int D, class S>
+struct PressureTerm {
+  const S *Pp, *m, *cs;
+  EnergyForm form;
+  S beta;  ///< the viscosity's beta in v_sig (Monaghan 1997)
+
+  struct Own {
+    S P, c;
+  };
+  Own own(std::size_t i) const { return {Pp[i], cs[i]}; }
+  void pair(const Own& i, const Pair<D, S>& g, PairSum<D, S>& out) const {
+    const S mj = m[g.j], Pj = Pp[g.j];
+    out.f += pressure_force(mj, i.P, Pj, g.dWi, g.dWj);
+    out.du += form == EnergyForm::asymmetric ? pressure_heating_asymmetric(mj, i.P, g.dWi, g.w)
+                                             : pressure_heating_symmetric(mj, i.P, Pj, g.dWi, g.dWj, g.w);
+    out.vsig = std::max(out.vsig, signal_velocity(i.c, cs[g.j], g.w, beta));
+  }
+  void finish(const Own& i, std::size_t, ParticleSum<D, S>& sum) const { sum.vsig = std::max(S(2) * i.c, sum.vsig); }
+};
 
 }  // namespace sph

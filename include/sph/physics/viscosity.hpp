@@ -12,10 +12,15 @@
 //
 // Signal velocity of the pair for the time step (Monaghan 1997, J. Comput. Phys. 136, 298,
 // with the viscosity's beta):  v_sig,ij = c_i + c_j - beta min(0, v_ij . r_ij/|r_ij|).
+//
+// ViscosityTerm (a pair term, physics/pair_pass.hpp) applies Pi_ij; the switch of a run decides
+// where alpha_ij comes from (AlphaFrom), each reduced to per-particle values before the pass.
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 
 #include "sph/core/errors.hpp"
+#include "sph/physics/pair_pass.hpp"
 
 namespace sph {
 
@@ -45,5 +50,44 @@ template <class S>
 S signal_velocity(S ci, S cj, S w, S beta) {
   return ci + cj - beta * std::min(S(0), w);
 }
+
+/// Where alpha_ij of a pair comes from.
+enum class AlphaFrom {
+  constant,      ///< alpha_ij = alpha (no switch)
+  per_particle,  ///< alpha_ij = (alpha_i + alpha_j)/2, alpha_i evolved by a switch
+  balsara,       ///< alpha_ij = alpha (f_i + f_j)/2, beta_ij = beta (f_i + f_j)/2, f = Balsara factor
+};
+
+/// Monaghan (1992) viscosity of a pair, in the momentum and the energy equation.
+/// Reads m, rho, c, h of both particles, and alpha_i (per_particle) or f_i (balsara).
+template <int D, class S, AlphaFrom A>
+struct ViscosityTerm {
+  const S *m, *rho, *cs, *h;
+  const S* alpha = nullptr;  ///< alpha_i (per_particle)
+  const S* bal = nullptr;    ///< Balsara f_i (balsara)
+  S alpha0, beta, eta2;
+
+  struct Own {
+    S rho, c, h, alpha, bal;
+  };
+  Own own(std::size_t i) const {
+    return {rho[i], cs[i], h[i], A == AlphaFrom::per_particle ? alpha[i] : S(0),
+            A == AlphaFrom::balsara ? bal[i] : S(0)};
+  }
+  void pair(const Own& i, const Pair<D, S>& g, PairSum<D, S>& out) const {
+    const std::size_t j = g.j;
+    const S mj = m[j], rhobar = S(0.5) * (i.rho + rho[j]), dWbar = S(0.5) * (g.dWi + g.dWj);
+    S al = alpha0, b = beta;
+    if constexpr (A == AlphaFrom::per_particle) al = S(0.5) * (i.alpha + alpha[j]);
+    if constexpr (A == AlphaFrom::balsara) {
+      const S f = S(0.5) * (i.bal + bal[j]);
+      al *= f;
+      b *= f;
+    }
+    const S Pi = monaghan_viscosity(g.w * g.r, g.r2, S(0.5) * (i.h + h[j]), S(0.5) * (i.c + cs[j]), rhobar, al, b, eta2);
+    out.f -= mj * Pi * dWbar;
+    out.du += S(0.5) * mj * Pi * dWbar * g.w;
+  }
+};
 
 }  // namespace sph

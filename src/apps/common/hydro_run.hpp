@@ -3,12 +3,10 @@
 // cli.hpp and progress.hpp:
 //   - the common flags (--kernel --eta --viscosity --conductivity --xsph --cfl --t-end --gamma
 //     --out --snapshots --threads --restart) and their checks, each failure naming its flag;
-//   - the choice of scene from them: the kernel, the viscosity (off | monaghan | switch) and XSPH
-//     are compile-time choices of sph::Scene, so each combination is its own instantiation and
-//     a run compiles in only the fields and loops it uses. The conductivity is the exception: it
-//     is compiled into every scene and switched off by alpha_u = 0 (its term is then exactly
-//     zero, and it has no field), because each compile-time choice doubles the instantiations
-//     (4 kernels x 3 viscosities x 2 XSPH = 24 scenes per dimension, ~2.5 s of compile each);
+//   - the choice of scene from them: the kernel (with the dimension) is the one compile-time
+//     choice, each (D, kernel) a scene compiled once in the engine library
+//     (src/engine/program_scenes.hpp); viscosity and its switch, conductivity and XSPH are run-time
+//     values of Parameters (make_parameters);
 //   - the output schedule (K snapshots evenly spaced up to t-end, plus the initial state; steps
 //     shortened to land on them), HDF5 snapshots with the restart group, restarts;
 //   - the memory-per-particle line printed at start, and the one-line JSON of the figures.
@@ -51,6 +49,7 @@
 #include "sph/scene.hpp"
 #include "sph/simulation.hpp"
 #include "sph/tree/octree.hpp"
+#include "engine/program_scenes.hpp"
 
 namespace sph::examples {
 
@@ -93,8 +92,9 @@ inline void add_hydro_flags(CLI::App& app, HydroFlags& f, const std::string& pro
   app.add_option("--eta", f.eta,
                  "h = eta (m/rho)^(1/D) (default: 1.2 cubic and gaussian, 1.45 wendland-c2, 1.8 wendland-c4)");
   app.add_option("--viscosity", f.viscosity,
-                 "artificial viscosity: off | monaghan (alpha = 1, beta = 2) | switch (Cullen & Dehnen 2010)")
-      ->check(CLI::IsMember({"off", "monaghan", "switch"}))
+                 "artificial viscosity: off | monaghan (alpha = 1, beta = 2) | switch (Cullen & Dehnen 2010) | balsara | "
+                 "morris-monaghan | cullen-dehnen")
+      ->check(CLI::IsMember({"off", "monaghan", "switch", "balsara", "morris-monaghan", "cullen-dehnen"}))
       ->capture_default_str();
   app.add_option("--conductivity", f.conductivity_text,
                  message("Price (2008) artificial conductivity: alpha_u >= 0, or true (1) / false (0); the flag "
@@ -171,74 +171,39 @@ inline int threads_in_use() {
 
 template <template <int, class> class K>
 struct KernelTag {};
-template <Physics Ph>
-struct PhysicsTag {};
 
-/// fn(KernelTag<K>{}, PhysicsTag<Ph>{}) for the kernel and physics the flags name.
-/// `base` holds what the example fixes (density method, energy form); viscosity, its switch,
-/// conductivity and XSPH come from the flags.
-template <Physics base, class Fn>
-decltype(auto) with_choices(const HydroFlags& f, Fn&& fn) {
-  auto with_physics = [&]<template <int, class> class K>(KernelTag<K> kt) -> decltype(auto) {
-    auto with_xsph = [&]<Physics P>(PhysicsTag<P>) -> decltype(auto) {
-      if (f.xsph > 0) {
-        constexpr Physics Q = [] {
-          Physics q = P;
-          q.xsph = true;
-          return q;
-        }();
-        return fn(kt, PhysicsTag<Q>{});
-      }
-      return fn(kt, PhysicsTag<P>{});
-    };
-    // Conductivity is compiled into every scene (it adds no field, and with alpha_u = 0 its
-    // term is exactly zero): a compile-time choice would double the instantiations again.
-    auto with_conductivity = [&]<Physics P>(PhysicsTag<P>) -> decltype(auto) {
-      constexpr Physics Q = [] {
-        Physics q = P;
-        q.conductivity = true;
-        return q;
-      }();
-      return with_xsph(PhysicsTag<Q>{});
-    };
-    if (f.viscosity == "off") {
-      constexpr Physics Q = [] {
-        Physics q = base;
-        q.viscosity = false;
-        q.viscosity_switch = ViscositySwitch::none;
-        return q;
-      }();
-      return with_conductivity(PhysicsTag<Q>{});
-    }
-    if (f.viscosity == "switch") {
-      constexpr Physics Q = [] {
-        Physics q = base;
-        q.viscosity = true;
-        // the example's own switch when its base names one (sod: Morris & Monaghan), else
-        // Cullen & Dehnen
-        q.viscosity_switch = base.viscosity_switch == ViscositySwitch::none ? ViscositySwitch::cullen_dehnen
-                                                                             : base.viscosity_switch;
-        return q;
-      }();
-      return with_conductivity(PhysicsTag<Q>{});
-    }
-    constexpr Physics Q = [] {
-      Physics q = base;
-      q.viscosity = true;
-      q.viscosity_switch = ViscositySwitch::none;
-      return q;
-    }();
-    return with_conductivity(PhysicsTag<Q>{});
-  };
-  if (f.kernel == "gaussian") return with_physics(KernelTag<Gaussian>{});
-  if (f.kernel == "wendland-c2") return with_physics(KernelTag<WendlandC2>{});
-  if (f.kernel == "wendland-c4") return with_physics(KernelTag<WendlandC4>{});
-  return with_physics(KernelTag<CubicSpline>{});
+/// fn(KernelTag<K>{}) for the kernel the flags name. The kernel is the one compile-time choice
+/// of the flags: each (dimension, kernel) is one scene of the engine library
+/// (src/engine/program_scenes.hpp), the rest is run time (make_parameters).
+template <class Fn>
+decltype(auto) with_kernel(const HydroFlags& f, Fn&& fn) {
+  if (f.kernel == "gaussian") return fn(KernelTag<Gaussian>{});
+  if (f.kernel == "wendland-c2") return fn(KernelTag<WendlandC2>{});
+  if (f.kernel == "wendland-c4") return fn(KernelTag<WendlandC4>{});
+  return fn(KernelTag<CubicSpline>{});
+}
+
+/// The scheme the flags choose. `base` holds what the program fixes (density method, energy
+/// form, and the switch "--viscosity switch" means: base.viscosity_switch when it names one,
+/// else Cullen & Dehnen); --viscosity off | monaghan | switch | balsara | morris-monaghan |
+/// cullen-dehnen picks the viscosity.
+inline Physics physics_of(const HydroFlags& f, Physics base) {
+  Physics ph = base;
+  ph.viscosity = f.viscosity != "off";
+  if (f.viscosity == "off" || f.viscosity == "monaghan") ph.viscosity_switch = ViscositySwitch::none;
+  else if (f.viscosity == "switch")
+    ph.viscosity_switch =
+        base.viscosity_switch == ViscositySwitch::none ? ViscositySwitch::cullen_dehnen : base.viscosity_switch;
+  else if (f.viscosity == "balsara") ph.viscosity_switch = ViscositySwitch::balsara;
+  else if (f.viscosity == "morris-monaghan") ph.viscosity_switch = ViscositySwitch::morris_monaghan;
+  else if (f.viscosity == "cullen-dehnen") ph.viscosity_switch = ViscositySwitch::cullen_dehnen;
+  return ph;
 }
 
 template <class Scene>
-Parameters<Scene> make_parameters(const HydroFlags& f) {
+Parameters<Scene> make_parameters(const HydroFlags& f, Physics base) {
   Parameters<Scene> prm;
+  prm.physics = physics_of(f, base);
   prm.eos.gamma = f.gamma;
   prm.h.eta = f.eta_value();
   prm.time.courant = f.cfl;
@@ -287,16 +252,14 @@ std::map<std::string, std::string> physics_flags(const HydroFlags& f) {
 }
 
 template <class Scene>
-io::SnapshotMeta make_meta(const std::string& program, const HydroFlags& f, const Box<Scene::dim, double>& box,
-                           std::map<std::string, std::string> params) {
+io::SnapshotMeta make_meta(const std::string& program, const HydroFlags& f, const Parameters<Scene>& prm,
+                           const Box<Scene::dim, double>& box, std::map<std::string, std::string> params) {
   io::SnapshotMeta meta;
   meta.scene = program;
   io::set_kernel<typename Scene::Kernel>(meta);
   meta.gamma = f.gamma;
   meta.eta = f.eta_value();
-  meta.viscosity = f.viscosity == "off"      ? "none"
-                   : f.viscosity == "switch" ? "Monaghan97 alpha_max=1 beta=2 with Cullen-Dehnen 2010 switch"
-                                             : "Monaghan97 alpha=1 beta=2";
+  meta.viscosity = describe_viscosity(prm);
   for (auto& [k, v] : physics_flags<Scene>(f)) params.emplace(k, v);
   meta.params = std::move(params);
   io::set_box(meta, box);

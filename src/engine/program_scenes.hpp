@@ -1,0 +1,29 @@
+#pragma once
+// The scenes the programs run (src/apps): every dimension and kernel, with every field a run-time
+// choice of their flags may need (each viscosity switch, XSPH), on the ideal gas. Compiled once in
+// the engine library (program_scenes_*.cpp); a program that includes this header links it
+// (target sph_engine) instead of compiling the engine again.
+#include "sph/kernels/cubic_spline.hpp"
+#include "sph/kernels/gaussian.hpp"
+#include "sph/kernels/wendland.hpp"
+#include "sph/physics/eos.hpp"
+#include "sph/scene.hpp"
+#include "sph/simulation.hpp"
+
+namespace sph::programs {
+
+inline constexpr Fields program_fields = switch_fields | Fields{.xsph = true};
+
+template <int D, template <int, class> class K>
+using ProgramScene = Scene<D, double, K, IdealGas, program_fields>;
+
+}  // namespace sph::programs
+
+// X(D, Kernel) for every scene of the library.
+#define SPH_PROGRAM_SCENES_OF_DIM(X, D) X(D, CubicSpline) X(D, Gaussian) X(D, WendlandC2) X(D, WendlandC4)
+
+#define SPH_DECLARE_PROGRAM_SCENE(D, K) extern template class sph::Simulation<sph::programs::ProgramScene<D, sph::K>>;
+SPH_PROGRAM_SCENES_OF_DIM(SPH_DECLARE_PROGRAM_SCENE, 1)
+SPH_PROGRAM_SCENES_OF_DIM(SPH_DECLARE_PROGRAM_SCENE, 2)
+SPH_PROGRAM_SCENES_OF_DIM(SPH_DECLARE_PROGRAM_SCENE, 3)
+#undef SPH_DECLARE_PROGRAM_SCENE
