@@ -81,16 +81,26 @@ class Simulation {
   S step() { return step_with(S(state_.dt_next), false, 0.0); }
 
   /// Step until time t exactly: the last step is shortened to land on t (and a step that would
-  /// leave a sliver of less than one step is halved first).
+  /// leave a sliver of less than one step is halved first). The steps are those of step_towards.
   void advance_to(double t) {
     if (!(t >= state_.time))
       throw InputError(message("Simulation::advance_to(", t, "): the run is already at t = ", state_.time));
-    while (state_.time < t) {
-      const double dt = state_.dt_next, remaining = t - state_.time;
-      if (dt >= remaining) step_with(S(remaining), true, t);
-      else if (2 * dt > remaining) step_with(S(0.5 * remaining), false, 0.0);
-      else step_with(S(dt), false, 0.0);
-    }
+    while (state_.time < t) step_towards(t);
+  }
+
+  /// One step of the landing rule towards a time t later than the current one: the CFL step
+  /// dt_next when at least another dt_next remains after it; half the remaining time when the
+  /// CFL step would leave a sliver of less than one step; exactly the remaining time (the time is
+  /// then t itself, not a sum that rounds near it) when the CFL step reaches t. Returns the dt
+  /// taken. A run loop that stops on output times calls this so that it takes the same steps as
+  /// advance_to between them.
+  S step_towards(double t) {
+    if (!(t > state_.time))
+      throw InputError(message("Simulation::step_towards(", t, "): the run is already at t = ", state_.time));
+    const double dt = state_.dt_next, remaining = t - state_.time;
+    if (dt >= remaining) return step_with(S(remaining), true, t);
+    if (2 * dt > remaining) return step_with(S(0.5 * remaining), false, 0.0);
+    return step_with(S(dt), false, 0.0);
   }
 
   const P& particles() const { return p_; }
