@@ -70,7 +70,7 @@ TEST_CASE("output schedules: evenly spaced times end on t_end, bad lists are ref
   REQUIRE(s.times().size() == 4);
   CHECK(s.times().front() == 0);
   CHECK(s.times().back() == 0.3);  // t_end itself, not 3 * (0.3 / 3)
-  CHECK(s.time(1) == 0.1);
+  CHECK(s.time(1) == 0.3 * 1 / 3);  // t_k = t_end k / K, as the programs compute it
   CHECK(s.time(4) == std::numeric_limits<double>::infinity());
   CHECK(OutputSchedule::evenly_spaced(1, 0).empty());
   CHECK(OutputSchedule{}.empty());
