@@ -12,6 +12,12 @@
 //                                            {.kernel_support = sph::CubicSpline<3>::support});
 //   sph::io::snapshot_differences(a, b)              // empty when bit-identical
 //
+// Of a running Simulation, the metadata filled from its scene and parameters (and the restart
+// group from its RunState): sph/io/simulation_snapshot.hpp and sph/io/simulation_restart.hpp,
+//   sph::io::write_snapshot("out/snap.hdf5", sim, {.scene = "sedov"});
+//   auto sim2 = sph::io::restart_from<Scene>("out/snap.hdf5", params);
+// and the run loop that writes them on a schedule: sph/run/run_loop.hpp, sph/run/snapshot_files.hpp.
+//
 // Layout: shared/SNAPSHOT.md (SWIFT-flavoured; yt, swiftsimio and pynbody open it), detailed in
 // snapshot_writer.hpp. Smoothing lengths: the file stores the engine's h, and
 // HydroScheme/Kernel gamma = Kernel::support, so support radius = Kernel gamma x h.

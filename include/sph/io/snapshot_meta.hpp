@@ -42,7 +42,8 @@ struct SnapshotMeta {
   double kernel_gamma = 2;
   double gamma = 5.0 / 3.0;  ///< adiabatic index (HydroScheme/Adiabatic index)
   double eta = 1.2;          ///< h = eta (m/rho)^(1/D) (HydroScheme/Kernel eta)
-  std::string viscosity;     ///< viscosity model and its settings, e.g. "Monaghan97 alpha=1 beta=2"
+  std::string viscosity;     ///< viscosity model and its settings, e.g. "Monaghan92 alpha=1 beta=2"
+                             ///< (describe_viscosity, sph/parameters.hpp)
   /// Further scene parameters, written as string attributes of group Parameters under their
   /// key as given; SWIFT's convention is "Section:name" (e.g. "Viscosity:alpha").
   std::map<std::string, std::string> params;
