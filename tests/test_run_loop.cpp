@@ -241,6 +241,15 @@ TEST_CASE("a run restarted from its middle snapshot ends bit-identical to the un
   for (const auto& d : files) UNSCOPED_INFO(d);
   CHECK(files.empty());
   CHECK(resumed.entries() == std::vector<std::string>{"snapshot_0002.hdf5"});
+
+  // From the initial state (step 0): output 0 is where it started, so 1 and 2 follow.
+  sph::test::TempDir from_start("run-from-start");
+  auto first_again = sph::io::restart_from<Tube>(sph::run::snapshot_path(full.path, 0), tube_parameters());
+  const auto all = sph::run::run(first_again, options(from_start));
+  REQUIRE(all.outputs.size() == 2);
+  CHECK(all.outputs[0].index == 1);
+  check_same_run(first_again.state(), sim.state());
+  CHECK(sph::test::differing_fields(first_again.particles(), sim.particles()).empty());
 }
 
 TEST_CASE("a restart with other parameters or from another scene is refused, naming what differs", "[run][io]") {
