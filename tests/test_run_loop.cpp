@@ -28,7 +28,7 @@ namespace {
 using Tube = sph::scenes::ShockTubeDefaults::Scene;
 constexpr const char* tube_switch = "Morris-Monaghan 1997 switch";  ///< how describe_viscosity names it
 /// An isothermal gas (an EOS without gamma), constant viscosity.
-using Iso = sph::Scene<1, double, sph::CubicSpline, sph::Isothermal, sph::Physics{}, std::array<bool, 1>{true}>;
+using Iso = sph::Scene<1, double, sph::CubicSpline, sph::Isothermal>;
 // -------------------------------------------------------------------------------------------------
 
 using sph::run::OutputSchedule;
