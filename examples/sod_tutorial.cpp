@@ -53,9 +53,9 @@ sph::Parameters<Tube> make_parameters() {
   sph::Parameters<Tube> prm;
   prm.physics = physics;
   prm.eos.gamma = gamma_sod;
-  prm.h.eta = 1.0;                // h = eta m / rho in 1-D
-  prm.force.xsph.epsilon = 1.0;   // XSPH drift (0 would switch it off)
-  prm.switches.alpha_min = 0.1;   // the Morris-Monaghan floor
+  prm.h.eta = 1.0;               // h = eta m / rho in 1-D
+  prm.force.xsph.epsilon = 1.0;  // XSPH drift (0 would switch it off)
+  prm.switches.alpha_min = 0.1;  // the Morris-Monaghan floor
   prm.time.courant = 0.3;
   return prm;
 }
@@ -71,7 +71,8 @@ int main() {
   sph::run::RunOptions<Tube> opt;
   opt.t_end = 0.2;
   opt.on_step = [](const sph::Simulation<Tube>& s) {
-    if (s.state().step % 500 == 0) std::printf("step %lld, t = %.4f\n", static_cast<long long>(s.state().step), s.state().time);
+    if (s.state().step % 500 == 0)
+      std::printf("step %lld, t = %.4f\n", static_cast<long long>(s.state().step), s.state().time);
   };
   sph::run::run(sim, opt);
 
@@ -79,8 +80,9 @@ int main() {
   const auto& p = sim.particles();
   const sph::analytic::ExactRiemann exact(left, right, gamma_sod);
   const auto e = sph::analytic::riemann_l1(p.x.row(0), p.rho, p.v.row(0), p.p, exact, 0.2, 0.0, -0.4, 0.4);
-  std::printf("%s: %lld steps, L1(rho) = %.3e, L1(v) = %.3e, L1(p) = %.3e\n", sph::describe_viscosity(sim.parameters()).c_str(),
-              static_cast<long long>(sim.state().step), e.rho, e.v, e.p);
+  std::printf("%s: %lld steps, L1(rho) = %.3e, L1(v) = %.3e, L1(p) = %.3e\n",
+              sph::describe_viscosity(sim.parameters()).c_str(), static_cast<long long>(sim.state().step), e.rho, e.v,
+              e.p);
   // The exit status says whether the density error is below 2e-3 (a first-order scheme at this
   // resolution; ctest runs this tutorial as a test).
   return e.rho < 2e-3 ? 0 : 1;

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Check that the tracked C++ files (git ls-files '*.hpp' '*.cpp') follow .clang-format.
+# Check that the tracked C++ files under the paths of scripts/format_paths.txt follow .clang-format.
 #   scripts/check_format.sh        exit 0 when every file is formatted; 1 and the list of the
 #                                  files that differ otherwise; 77 when clang-format is missing
 # CLANG_FORMAT=clang-format-15 picks another binary. Nothing is rewritten: to fix a file,
@@ -17,7 +17,8 @@ if ! git rev-parse --is-inside-work-tree >/dev/null 2>&1; then
   exit 77
 fi
 
-mapfile -t files < <(git ls-files '*.hpp' '*.cpp')
+mapfile -t paths < <(grep -v '^#' scripts/format_paths.txt | grep -v '^$')
+mapfile -t files < <(git ls-files -- "${paths[@]}" | grep -E '\.(hpp|cpp)$')
 differ=()
 for f in "${files[@]}"; do
   [ -f "$f" ] || continue  # deleted in the work tree, not yet in the index

@@ -12,7 +12,11 @@
 #include "sph/simulation.hpp"
 #include "sph/tree/brute_force.hpp"
 
+#include "scheme_support.hpp"
+
 using namespace sph;
+using sph::test::Scheme;
+using sph::test::SchemeScene;
 
 namespace {
 template <int D, class S>
@@ -47,9 +51,11 @@ P disordered(std::size_t n, unsigned seed, double lo, double hi, double vscale) 
 }
 
 template <class Sc>
-Simulation<Sc> run(const typename Sc::Particles& p, const Box<Sc::dim>& box, int steps, double dt_max = 1e30) {
+Simulation<Sc> run(const typename Sc::Particles& p, const Box<Sc::dim>& box, const Scheme& sc, int steps,
+                   double dt_max = 1e30) {
   Parameters<Sc> prm;
   if constexpr (Sc::Eos::needs_energy) prm.eos.gamma = 5.0 / 3.0;
+  use_scheme(prm, sc);
   prm.time.dt_max = dt_max;
   Simulation<Sc> sim(p, prm, box);
   for (int s = 0; s < steps; ++s) sim.step();
@@ -59,27 +65,27 @@ Simulation<Sc> run(const typename Sc::Particles& p, const Box<Sc::dim>& box, int
 
 TEST_CASE("total linear momentum is conserved to 1e-13 over 100 steps from a random disordered state") {
   SECTION("3-D periodic, Morris-Monaghan viscosity, conductivity, XSPH") {
-    constexpr Physics ph{.viscosity_switch = ViscositySwitch::morris_monaghan, .conductivity = true, .xsph = true};
-    using Sc = Scene<3, double, CubicSpline, IdealGas, ph, all<3>(true), BF>;
+    constexpr Scheme sc{.physics = {.viscosity_switch = ViscositySwitch::morris_monaghan}, .conductivity = true, .xsph = true};
+    using Sc = SchemeScene<3, CubicSpline, IdealGas, sc, BF>;
     Box<3> box;
     box.periodic = all<3>(true);
     const auto p0 = disordered<Sc::Particles>(400, 1, 0, 1, 1.0);
     const auto c0 = conserved(p0);
-    const auto sim = run<Sc>(p0, box, 100);
+    const auto sim = run<Sc>(p0, box, sc, 100);
     const auto c1 = conserved(sim.particles());
     INFO("|dP| / sum m|v| = " << (c1.momentum - c0.momentum).norm() / c0.momentum_scale);
     CHECK((c1.momentum - c0.momentum).norm() / c0.momentum_scale < 1e-13);
     CHECK(c1.mass == Approx(c0.mass).epsilon(1e-15));
   }
   SECTION("2-D open, Balsara switch, asymmetric energy, Wendland C4") {
-    constexpr Physics ph{.viscosity_switch = ViscositySwitch::balsara, .energy = EnergyForm::asymmetric};
-    using Sc = Scene<2, double, WendlandC4, IdealGas, ph, all<2>(false), BF>;
+    constexpr Scheme sc{.physics = {.viscosity_switch = ViscositySwitch::balsara, .energy = EnergyForm::asymmetric}};
+    using Sc = SchemeScene<2, WendlandC4, IdealGas, sc, BF>;
     Box<2> box;  // open: large enough that nothing leaves it
     box.lo.setConstant(-5);
     box.hi.setConstant(6);
     const auto p0 = disordered<Sc::Particles>(400, 2, 0, 1, 1.0);
     const auto c0 = conserved(p0);
-    const auto sim = run<Sc>(p0, box, 100);
+    const auto sim = run<Sc>(p0, box, sc, 100);
     const auto c1 = conserved(sim.particles());
     INFO("|dP| / sum m|v| = " << (c1.momentum - c0.momentum).norm() / c0.momentum_scale);
     CHECK((c1.momentum - c0.momentum).norm() / c0.momentum_scale < 1e-13);
@@ -122,14 +128,15 @@ P spinning_ball(double dx, unsigned seed) {
 
 template <template <int, class> class K, template <class> class Eos, Physics ph, int D>
 void check_angular(double dx, unsigned seed) {
-  using Sc = Scene<D, double, K, Eos, ph, all<D>(false), BF>;
+  constexpr Scheme sc{.physics = ph};
+  using Sc = SchemeScene<D, K, Eos, sc, BF>;
   Box<D> box;  // open: large enough that nothing leaves it
   box.lo.setConstant(-5);
   box.hi.setConstant(5);
   const auto p0 = spinning_ball<typename Sc::Particles>(dx, seed);
   const auto c0 = conserved(p0);
   // at most t = 0.1 after 100 steps: the ball keeps its size (its edge expands at about c)
-  const auto sim = run<Sc>(p0, box, 100, 1e-3);
+  const auto sim = run<Sc>(p0, box, sc, 100, 1e-3);
   const auto c1 = conserved(sim.particles());
   const double scale = std::max(c0.angular_scale, c1.angular_scale);
   const double err = (c1.angular_momentum - c0.angular_momentum).norm() / scale;
@@ -166,7 +173,8 @@ TEST_CASE("total energy is conserved to 2e-4 through a 3-D Sedov blast on a 16^3
   // C_cour = 0.1 (ours counts v_sig = c_i + c_j, so 0.2) and its velocity corrector tolerance 1e-3.
   // (The notes' symmetric form drives the cold particles next to the blast to u < 0 in the first
   // step; the guards stop such a run, see test_guards.)
-  using Sc = Scene<3, double, CubicSpline, IdealGas, Physics{.energy = EnergyForm::asymmetric}, all<3>(true)>;
+  constexpr Physics ph{.energy = EnergyForm::asymmetric};
+  using Sc = Scene<3, double, CubicSpline, IdealGas, fields_for(ph, true)>;
   const int n = 16;
   const double dx = 1.0 / n, m = dx * dx * dx, u_cold = 1e-5, r_blast = 2 * 1.2 * dx;
   Sc::Particles p(std::size_t(n) * n * n);
@@ -186,6 +194,7 @@ TEST_CASE("total energy is conserved to 2e-4 through a 3-D Sedov blast on a 16^3
   box.periodic = all<3>(true);
   Parameters<Sc> prm;
   prm.eos.gamma = 5.0 / 3.0;
+  prm.physics = ph;
   prm.time.courant = 0.2;
   prm.time.velocity_tolerance = 1e-3;
   Simulation<Sc> sim(p, prm, box);

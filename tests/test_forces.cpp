@@ -15,7 +15,11 @@
 #include "sph/tree/brute_force.hpp"
 #include "sph/tree/octree.hpp"
 
+#include "scheme_support.hpp"
+
 using namespace sph;
+using sph::test::Scheme;
+using sph::test::SchemeScene;
 
 namespace {
 template <int D, class S>
@@ -48,10 +52,15 @@ P disordered(std::size_t n, unsigned seed, double vscale = 0.3, double lo = 0.0,
   return p;
 }
 
+/// An ideal-gas scene storing exactly the fields the scheme needs.
+template <int D, template <int, class> class K, Scheme sc, template <int, class> class Finder = BF>
+using GasScene = SchemeScene<D, K, IdealGas, sc, Finder>;
+
 template <class Scene>
-Parameters<Scene> params() {
+Parameters<Scene> params(const Scheme& sc) {
   Parameters<Scene> prm;
   prm.eos.gamma = 5.0 / 3.0;
+  use_scheme(prm, sc);
   return prm;
 }
 
@@ -88,8 +97,8 @@ void require_same_by_id(const PA& a, const PB& b, double tol) {
 }  // namespace
 
 TEST_CASE("a uniform periodic lattice at rest stays at rest") {
-  constexpr Physics ph{.viscosity_switch = ViscositySwitch::balsara, .conductivity = true, .xsph = true};
-  using Sc = Scene<3, double, CubicSpline, IdealGas, ph, all<3>(true), BF>;
+  constexpr Scheme sc{.physics = {.viscosity_switch = ViscositySwitch::balsara}, .conductivity = true, .xsph = true};
+  using Sc = GasScene<3, CubicSpline, sc>;
   const int n = 8;
   Sc::Particles p(n * n * n);
   for (int k = 0; k < n * n * n; ++k) {
@@ -98,7 +107,7 @@ TEST_CASE("a uniform periodic lattice at rest stays at rest") {
     p.h[static_cast<std::size_t>(k)] = 0.15;
     p.u[static_cast<std::size_t>(k)] = 1.5;
   }
-  Simulation<Sc> sim(p, params<Sc>(), unit_box<3>(true));
+  Simulation<Sc> sim(p, params<Sc>(sc), unit_box<3>(true));
   const double scale = sim.particles().p[0] / (sim.particles().rho[0] * sim.particles().h[0]);  // p/(rho h)
   for (std::size_t i = 0; i < p.size(); ++i) {
     REQUIRE(sim.particles().a.col(static_cast<Eigen::Index>(i)).norm() <= 1e-12 * scale);
@@ -114,21 +123,21 @@ TEST_CASE("a uniform periodic lattice at rest stays at rest") {
 
 TEST_CASE("density and forces from the octree loop equal the brute-force loop to 1e-12") {
   SECTION("3-D periodic with Balsara switch, conductivity and XSPH") {
-    constexpr Physics ph{.viscosity_switch = ViscositySwitch::balsara, .conductivity = true, .xsph = true};
-    using A = Scene<3, double, CubicSpline, IdealGas, ph, all<3>(true), BF>;
-    using B = Scene<3, double, CubicSpline, IdealGas, ph, all<3>(true), Octree>;
+    constexpr Scheme sc{.physics = {.viscosity_switch = ViscositySwitch::balsara}, .conductivity = true, .xsph = true};
+    using A = GasScene<3, CubicSpline, sc, BF>;
+    using B = GasScene<3, CubicSpline, sc, Octree>;
     const auto p = disordered<A::Particles>(1500, 1);
-    Simulation<A> a(p, params<A>(), unit_box<3>(true));
-    Simulation<B> b(p, params<B>(), unit_box<3>(true));
+    Simulation<A> a(p, params<A>(sc), unit_box<3>(true));
+    Simulation<B> b(p, params<B>(sc), unit_box<3>(true));
     require_same_by_id(a.particles(), b.particles(), 1e-12);
   }
   SECTION("2-D open with Morris-Monaghan switch and the asymmetric energy equation") {
-    constexpr Physics ph{.viscosity_switch = ViscositySwitch::morris_monaghan, .energy = EnergyForm::asymmetric};
-    using A = Scene<2, double, WendlandC2, IdealGas, ph, all<2>(false), BF>;
-    using B = Scene<2, double, WendlandC2, IdealGas, ph, all<2>(false), Octree>;
+    constexpr Scheme sc{.physics = {.viscosity_switch = ViscositySwitch::morris_monaghan, .energy = EnergyForm::asymmetric}};
+    using A = GasScene<2, WendlandC2, sc, BF>;
+    using B = GasScene<2, WendlandC2, sc, Octree>;
     const auto p = disordered<A::Particles>(1200, 2);
-    Simulation<A> a(p, params<A>(), unit_box<2>(false));
-    Simulation<B> b(p, params<B>(), unit_box<2>(false));
+    Simulation<A> a(p, params<A>(sc), unit_box<2>(false));
+    Simulation<B> b(p, params<B>(sc), unit_box<2>(false));
     require_same_by_id(a.particles(), b.particles(), 1e-12);
   }
 }
@@ -164,24 +173,24 @@ void check_rates_vanish(const P& p, bool angular) {
   }
 }
 
-template <Physics ph, template <int, class> class K>
+template <Scheme sc, template <int, class> class K>
 void rates_for() {
-  using Sc = Scene<2, double, K, IdealGas, ph, all<2>(false), BF>;
+  using Sc = GasScene<2, K, sc>;
   // a blob with converging and diverging motion so that viscosity and conductivity act
   auto p = disordered<typename Sc::Particles>(600, 9, 2.0);
-  Simulation<Sc> sim(p, params<Sc>(), unit_box<2>(false));
+  Simulation<Sc> sim(p, params<Sc>(sc), unit_box<2>(false));
   check_rates_vanish(sim.particles(), true);
 }
 }  // namespace
 
 TEST_CASE("pair terms cancel: the rates of total momentum, angular momentum and energy vanish") {
   // every combination of energy form, viscosity (with switches) and conductivity, adaptive h
-  rates_for<Physics{}, CubicSpline>();
-  rates_for<Physics{.energy = EnergyForm::asymmetric}, CubicSpline>();
-  rates_for<Physics{.conductivity = true}, WendlandC4>();
-  rates_for<Physics{.viscosity_switch = ViscositySwitch::balsara, .conductivity = true}, Gaussian>();
-  rates_for<Physics{.viscosity_switch = ViscositySwitch::morris_monaghan, .xsph = true}, CubicSpline>();
-  rates_for<Physics{.viscosity = false, .energy = EnergyForm::asymmetric}, WendlandC2>();
+  rates_for<Scheme{}, CubicSpline>();
+  rates_for<Scheme{.physics = {.energy = EnergyForm::asymmetric}}, CubicSpline>();
+  rates_for<Scheme{.conductivity = true}, WendlandC4>();
+  rates_for<Scheme{.physics = {.viscosity_switch = ViscositySwitch::balsara}, .conductivity = true}, Gaussian>();
+  rates_for<Scheme{.physics = {.viscosity_switch = ViscositySwitch::morris_monaghan}, .xsph = true}, CubicSpline>();
+  rates_for<Scheme{.physics = {.viscosity = false, .energy = EnergyForm::asymmetric}}, WendlandC2>();
 }
 
 namespace {
@@ -190,8 +199,8 @@ namespace {
 /// lattice discretisation error below 1e-6 (test_density), which leaves the kernel's O(h^2)
 /// smoothing error; a kernel with a larger lattice error adds an N-independent floor instead.
 double pressure_gradient_error(int n) {
-  constexpr Physics ph{.viscosity = false};
-  using Sc = Scene<1, double, Gaussian, IdealGas, ph, std::array<bool, 1>{true}, BF>;
+  constexpr Scheme sc{.physics = {.viscosity = false}};
+  using Sc = GasScene<1, Gaussian, sc>;
   Sc::Particles p(static_cast<std::size_t>(n));
   const double gamma = 5.0 / 3.0, eps = 0.01, p0 = 1;
   for (int k = 0; k < n; ++k) {
@@ -201,7 +210,7 @@ double pressure_gradient_error(int n) {
     p.h[static_cast<std::size_t>(k)] = 1.0 / n;
     p.u[static_cast<std::size_t>(k)] = p0 * (1 + eps * std::sin(2 * M_PI * x)) / (gamma - 1);
   }
-  auto prm = params<Sc>();
+  auto prm = params<Sc>(sc);
   prm.h.eta = 1.2;
   Simulation<Sc> sim(p, prm, unit_box<1>(true));
   double err = 0;

@@ -56,7 +56,7 @@ std::string run_until_failure(Sim& sim, int max_steps) {
   return {};
 }
 
-using Gas1 = Scene<1, double, CubicSpline, IdealGas, Physics{}, std::array<bool, 1>{true}, BF>;
+using Gas1 = Scene<1, double, CubicSpline, IdealGas, Fields{}, BF>;
 
 Gas1::Particles uniform_gas(int n, double u) {
   Gas1::Particles p(static_cast<std::size_t>(n));
@@ -97,8 +97,8 @@ TEST_CASE("negative internal energy: the notes' energy equation next to a strong
 }
 
 TEST_CASE("non-positive density: the continuity equation under an expansion faster than the step resolves") {
-  using Cont = Scene<1, double, CubicSpline, IdealGas, Physics{.density = DensityMethod::continuity, .viscosity = false},
-                     std::array<bool, 1>{false}, BF>;
+  constexpr Physics ph{.density = DensityMethod::continuity, .viscosity = false};
+  using Cont = Scene<1, double, CubicSpline, IdealGas, fields_for(ph, true), BF>;
   Cont::Particles p(60);
   for (std::size_t i = 0; i < p.size(); ++i) {
     const double x = (double(i) + 0.5) / 60 - 0.5;
@@ -110,6 +110,7 @@ TEST_CASE("non-positive density: the continuity equation under an expansion fast
   }
   Parameters<Cont> prm;
   prm.eos.gamma = 1.4;
+  prm.physics = ph;
   prm.keep_last_good = true;
   Simulation<Cont> sim(p, prm, Box<1>{Vec<1>(-100.0), Vec<1>(100.0), {false}});
   const std::string w = run_until_failure(sim, 100);
@@ -131,7 +132,7 @@ TEST_CASE("NaN: a non-finite velocity is caught after the step with the particle
 }
 
 TEST_CASE("a particle leaving the box along an open axis is caught after the drift") {
-  using Open = Scene<1, double, CubicSpline, IdealGas, Physics{}, std::array<bool, 1>{false}, BF>;
+  using Open = Scene<1, double, CubicSpline, IdealGas, Fields{}, BF>;
   Open::Particles p(20);
   for (std::size_t i = 0; i < p.size(); ++i) {
     p.x(0, static_cast<Eigen::Index>(i)) = (double(i) + 0.5) / 20;
@@ -196,9 +197,6 @@ TEST_CASE("check_state names each offending quantity") {
 
 TEST_CASE("bad input is refused at construction with the field and particle named") {
   auto p = uniform_gas(20, 1);
-  SECTION("periodicity of the box and the scene disagree") {
-    CHECK_THROWS_WITH(Simulation<Gas1>(p, gas_params(), Box<1>{}), Contains("axis 0 is open") && Contains("periodic"));
-  }
   SECTION("a cold particle") {
     p.u[7] = 0;
     CHECK_THROWS_WITH(Simulation<Gas1>(p, gas_params(), unit_periodic()),
@@ -226,6 +224,28 @@ TEST_CASE("bad input is refused at construction with the field and particle name
     prm = gas_params();
     prm.force.viscosity.alpha = -1;
     CHECK_THROWS_WITH(Simulation<Gas1>(p, prm, unit_periodic()), Contains("alpha = -1"));
+  }
+  SECTION("a scheme whose fields the scene does not store") {
+    auto prm = gas_params();  // Gas1 stores u only: no switch fields, no vxsph, no drho
+    prm.physics.viscosity_switch = ViscositySwitch::balsara;
+    CHECK_THROWS_WITH(Simulation<Gas1>(p, prm, unit_periodic()),
+                      Contains("physics.viscosity_switch = balsara") && Contains("Fields::velocity_gradients"));
+    prm = gas_params();
+    prm.physics.viscosity_switch = ViscositySwitch::morris_monaghan;
+    CHECK_THROWS_WITH(Simulation<Gas1>(p, prm, unit_periodic()),
+                      Contains("physics.viscosity_switch = morris-monaghan") && Contains("Fields::alpha"));
+    prm = gas_params();
+    prm.physics.density = DensityMethod::continuity;
+    CHECK_THROWS_WITH(Simulation<Gas1>(p, prm, unit_periodic()),
+                      Contains("physics.density = continuity") && Contains("Fields::continuity"));
+    prm = gas_params();
+    prm.force.xsph.epsilon = 0.5;
+    CHECK_THROWS_WITH(Simulation<Gas1>(p, prm, unit_periodic()),
+                      Contains("force.xsph.epsilon = 0.5") && Contains("Fields::xsph"));
+    prm = gas_params();
+    prm.physics.viscosity = false;  // no viscosity: the switch is not in effect and needs nothing
+    prm.physics.viscosity_switch = ViscositySwitch::cullen_dehnen;
+    CHECK_NOTHROW(Simulation<Gas1>(p, prm, unit_periodic()));
   }
   SECTION("no particles") {
     CHECK_THROWS_WITH(Simulation<Gas1>(Gas1::Particles{}, gas_params(), unit_periodic()), Contains("no particles"));

@@ -19,9 +19,8 @@
 #include "problems/sedov.hpp"
 
 namespace {
-using Sedov3 =
-    sph::Scene<3, double, sph::CubicSpline, sph::IdealGas, sph::Physics{}, std::array<bool, 3>{true, true, true}>;
-using Flat2 = sph::Scene<2, double, sph::CubicSpline, sph::IdealGas, sph::Physics{}, std::array<bool, 2>{true, true}>;
+using Sedov3 = sph::Scene<3, double, sph::CubicSpline, sph::IdealGas>;
+using Flat2 = sph::Scene<2, double, sph::CubicSpline, sph::IdealGas>;
 
 template <int D>
 sph::Box<D, double> unit_periodic_box() {

@@ -59,8 +59,8 @@ typename Sc::Particles sound_wave(int n, double amp, double gamma) {
 
 template <int D, class S>
 using BF = BruteForce<D, S>;
-using Wave = Scene<1, double, CubicSpline, IdealGas, Physics{.viscosity = false, .energy = EnergyForm::asymmetric},
-                   std::array<bool, 1>{true}, BF>;
+constexpr Physics wave_physics{.viscosity = false, .energy = EnergyForm::asymmetric};
+using Wave = Scene<1, double, CubicSpline, IdealGas, fields_for(wave_physics, true), BF>;
 
 Box<1> unit_periodic() {
   Box<1> b;
@@ -82,7 +82,7 @@ TEST_CASE("advance_to lands exactly on the requested times without sliver steps"
 }
 
 TEST_CASE("the first step is the Courant step C h / v_sig with v_sig = 2c for a gas at rest") {
-  using Sc = Scene<3, double, CubicSpline, IdealGas, Physics{}, std::array<bool, 3>{true, true, true}, BF>;
+  using Sc = Scene<3, double, CubicSpline, IdealGas, Fields{}, BF>;
   const int n = 6;
   Sc::Particles p(n * n * n);
   for (int k = 0; k < n * n * n; ++k) {
@@ -138,6 +138,7 @@ TEST_CASE("leapfrog KDK converges at second order in dt") {
   auto run = [](double dt) {
     Parameters<Wave> prm;
     prm.eos.gamma = 5.0 / 3.0;
+    prm.physics = wave_physics;
     prm.time.dt_max = dt;
     prm.time.growth = 2;
     Simulation<Wave> sim(sound_wave<Wave>(64, 0.05, 5.0 / 3.0), prm, unit_periodic());
@@ -162,6 +163,7 @@ TEST_CASE("a linear sound wave travels at the speed of sound") {
   const double amp = 1e-4, gamma = 5.0 / 3.0;
   Parameters<Wave> prm;
   prm.eos.gamma = gamma;
+  prm.physics = wave_physics;
   const auto p0 = sound_wave<Wave>(128, amp, gamma);
   Simulation<Wave> sim(p0, prm, unit_periodic());
   sim.advance_to(1.0);

@@ -94,10 +94,10 @@ double chain_energy_error(double dt, long steps, double stop = 1e12, long* taken
   double worst = 0;
   long k = 0;
   for (; k < steps && worst <= stop; ++k) {
-    kick<false>(p, 0.5 * dt);
+    kick(p, 0.5 * dt, KickRates{});
     drift(p, dt, box);
     chain_forces(p, box);
-    kick<false>(p, 0.5 * dt);
+    kick(p, 0.5 * dt, KickRates{});
     worst = std::max(worst, std::abs(chain_energy(p, box) - e0) / e0);
   }
   if (taken) *taken = k;
@@ -107,7 +107,7 @@ double chain_energy_error(double dt, long steps, double stop = 1e12, long* taken
 // 1-D periodic sound wave for the engine: rho = 1 + eps sin(2 pi x), v = eps c sin(2 pi x),
 // c = 1, gamma = 5/3, isentropic; N = 64 equal masses placed by the mass coordinate.
 constexpr Physics inviscid{.viscosity = false};
-using Wave = Scene<1, double, CubicSpline, IdealGas, inviscid, std::array<bool, 1>{true}>;
+using Wave = Scene<1, double, CubicSpline, IdealGas, fields_for(inviscid, true)>;
 
 double sph_energy_error(double dt, double t_end) {
   constexpr std::size_t n = 64;
@@ -135,6 +135,7 @@ double sph_energy_error(double dt, double t_end) {
   }
   Parameters<Wave> prm;
   prm.eos.gamma = g;
+  prm.physics = inviscid;
   prm.h.eta = 1.2;
   prm.h.tolerance = 1e-13;
   prm.time.courant = 1;

@@ -31,8 +31,9 @@ using namespace sph;
 namespace {
 
 constexpr std::array<bool, 3> all_periodic{true, true, true};
+constexpr Physics inviscid{.viscosity = false};
 template <template <int, class> class K>
-using Lattice = Scene<3, double, K, IdealGas, Physics{.viscosity = false}, all_periodic>;
+using Lattice = Scene<3, double, K, IdealGas, fields_for(inviscid, true)>;
 
 constexpr int n_side = 10;
 constexpr double dx = 1.0 / n_side, gamma_ = 5.0 / 3.0;
@@ -88,6 +89,7 @@ std::pair<Pairing, Pairing> relax(double t_end) {
   }
   Parameters<Sc> prm;
   prm.eos.gamma = gamma_;
+  prm.physics = inviscid;
   prm.h.eta = 2.0;
   const Pairing before = pairing(p, box);
   Simulation<Sc> sim(p, prm, box);

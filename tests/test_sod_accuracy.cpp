@@ -81,7 +81,7 @@ TEST_CASE("shock tube 1-D refuses bad states and counts with the reason") {
 }
 
 TEST_CASE("shock tube 3-D lays equal-mass lattices of the two densities in a periodic box") {
-  using Sc3 = Scene<3, double, CubicSpline, IdealGas, Physics{}, std::array<bool, 3>{true, true, true}>;
+  using Sc3 = Scene<3, double, CubicSpline, IdealGas>;
   const auto st = scenes::shock_tube_3d<Sc3>(scenes::sod_left, scenes::sod_right, 16, 4, IdealGas<double>{1.4});
   const auto& p = st.particles;
   // 8:1 in 3-D halves the spacing along every axis: 4 -> 2 cells across, 16 -> 8 along x

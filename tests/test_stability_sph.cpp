@@ -12,7 +12,7 @@
 //   velocity noise:   RMS of v - u* over the post-shock plateau, between the contact and the
 //                     shock with 0.02 margins (u* t + 0.02 <= x <= V_s t - 0.02; exact: 0),
 //                     relative to u* (Toro 2009, ch. 4: u* = 0.92745, V_s = 1.7522).
-// The two scenes differ only in Physics::viscosity; neither uses XSPH or a switch.
+// The two runs differ only in Physics::viscosity; neither uses XSPH or a switch.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -27,10 +27,9 @@ using namespace sph;
 
 namespace {
 
-template <Physics Ph>
-using Tube = Scene<1, double, CubicSpline, IdealGas, Ph, std::array<bool, 1>{true}>;
-using Inviscid = Tube<Physics{.viscosity = false}>;
-using Viscous = Tube<Physics{.viscosity = true}>;
+using Tube = Scene<1, double, CubicSpline, IdealGas>;
+constexpr Physics inviscid{.viscosity = false};
+constexpr Physics viscous{.viscosity = true};
 
 struct ShockMeasures {
   double crossed_fraction;  ///< reversed id-adjacent pairs / pairs, inside -0.4 <= x <= 0.4
@@ -40,12 +39,13 @@ struct ShockMeasures {
   std::size_t plateau;      ///< particles on the plateau
 };
 
-template <class Sc>
-ShockMeasures sod_measures(std::size_t n, double t) {
+ShockMeasures sod_measures(const Physics& ph, std::size_t n, double t) {
+  using Sc = Tube;
   const double g = scenes::sod_gamma;
   auto tube = scenes::shock_tube_1d<Sc>(scenes::sod_left, scenes::sod_right, n, IdealGas<double>{g}, 1.2);
   Parameters<Sc> prm;
   prm.eos.gamma = g;
+  prm.physics = ph;
   prm.h.eta = 1.2;
   prm.force.viscosity = {1.0, 2.0, 0.01};
   Simulation<Sc> sim(tube.particles, prm, tube.box);
@@ -101,8 +101,8 @@ TEST_CASE("SPH Sod without artificial viscosity: particles interpenetrate at the
   // In 1-D at Sod's Mach number (1.7) the pressure force still keeps the order without
   // viscosity: id-adjacent particles close to a quarter of their spacing but do not pass.
   for (std::size_t n : {432, 864}) {
-    const auto bare = sod_measures<Inviscid>(n, 0.2);
-    const auto av = sod_measures<Viscous>(n, 0.2);
+    const auto bare = sod_measures(inviscid, n, 0.2);
+    const auto av = sod_measures(viscous, n, 0.2);
     INFO("N = " << n << ": closest approach " << bare.closest << " -> " << av.closest << ", crossed pairs "
                 << bare.crossed_fraction << " -> " << av.crossed_fraction
                 << ", noise " << bare.noise << " -> " << av.noise << " (plateau " << bare.plateau << " / "

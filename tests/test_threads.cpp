@@ -13,7 +13,11 @@
 #include "sph/kernels.hpp"
 #include "sph/simulation.hpp"
 
+#include "scheme_support.hpp"
+
 using namespace sph;
+using sph::test::Scheme;
+using sph::test::SchemeScene;
 
 namespace {
 template <class P>
@@ -52,7 +56,7 @@ P disordered(std::size_t n, unsigned seed) {
 }
 
 template <class Sc>
-typename Sc::Particles run(int threads, const typename Sc::Particles& p0, int steps, RunState& state) {
+typename Sc::Particles run(int threads, const typename Sc::Particles& p0, const Scheme& sc, int steps, RunState& state) {
 #ifdef _OPENMP
   omp_set_num_threads(threads);
 #else
@@ -60,6 +64,7 @@ typename Sc::Particles run(int threads, const typename Sc::Particles& p0, int st
 #endif
   Parameters<Sc> prm;
   prm.eos.gamma = 5.0 / 3.0;
+  use_scheme(prm, sc);
   Box<Sc::dim> box;
   box.periodic.fill(true);
   Simulation<Sc> sim(p0, prm, box);
@@ -68,13 +73,14 @@ typename Sc::Particles run(int threads, const typename Sc::Particles& p0, int st
   return sim.particles();
 }
 
-template <class Sc>
+template <int D, template <int, class> class K, Scheme sc>
 void check_threads(std::size_t n, unsigned seed) {
+  using Sc = SchemeScene<D, K, IdealGas, sc>;
   REQUIRE(n >= min_parallel_particles);  // large enough that the loops really run in parallel
   const auto p0 = disordered<typename Sc::Particles>(n, seed);
   RunState s1, s2;
-  const auto a = run<Sc>(1, p0, 4, s1);
-  const auto b = run<Sc>(2, p0, 4, s2);
+  const auto a = run<Sc>(1, p0, sc, 4, s1);
+  const auto b = run<Sc>(2, p0, sc, 4, s2);
   CHECK(s1.time == s2.time);
   CHECK(s1.dt_next == s2.dt_next);
   CHECK(bit_identical(a, b));
@@ -86,16 +92,16 @@ TEST_CASE("1 and 2 threads give bit-identical runs") {
   const int saved = omp_get_max_threads();
 #endif
   SECTION("3-D, octree, Morris-Monaghan switch, conductivity, XSPH") {
-    constexpr Physics ph{.viscosity_switch = ViscositySwitch::morris_monaghan, .conductivity = true, .xsph = true};
-    check_threads<Scene<3, double, CubicSpline, IdealGas, ph, std::array<bool, 3>{true, true, true}>>(5000, 1);
+    constexpr Scheme sc{.physics = {.viscosity_switch = ViscositySwitch::morris_monaghan}, .conductivity = true, .xsph = true};
+    check_threads<3, CubicSpline, sc>(5000, 1);
   }
   SECTION("2-D, octree, Cullen-Dehnen switch, asymmetric energy, Wendland C4") {
-    constexpr Physics ph{.viscosity_switch = ViscositySwitch::cullen_dehnen, .energy = EnergyForm::asymmetric};
-    check_threads<Scene<2, double, WendlandC4, IdealGas, ph, std::array<bool, 2>{true, true}>>(4500, 2);
+    constexpr Scheme sc{.physics = {.viscosity_switch = ViscositySwitch::cullen_dehnen, .energy = EnergyForm::asymmetric}};
+    check_threads<2, WendlandC4, sc>(4500, 2);
   }
   SECTION("1-D, continuity density, Balsara switch") {
-    constexpr Physics ph{.density = DensityMethod::continuity, .viscosity_switch = ViscositySwitch::balsara};
-    check_threads<Scene<1, double, CubicSpline, IdealGas, ph, std::array<bool, 1>{true}>>(4200, 3);
+    constexpr Scheme sc{.physics = {.density = DensityMethod::continuity, .viscosity_switch = ViscositySwitch::balsara}};
+    check_threads<1, CubicSpline, sc>(4200, 3);
   }
 #ifdef _OPENMP
   omp_set_num_threads(saved);

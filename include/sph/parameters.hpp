@@ -7,8 +7,8 @@
 
 #include "sph/core/errors.hpp"
 #include "sph/integrate/timestep.hpp"
-#include "sph/physics/options.hpp"
 #include "sph/physics/forces.hpp"
+#include "sph/physics/options.hpp"
 #include "sph/physics/smoothing_length.hpp"
 #include "sph/physics/switches.hpp"
 
@@ -60,7 +60,8 @@ struct Parameters {
       refuse("force.xsph.epsilon", message(force.xsph.epsilon), "vxsph (Fields::xsph)");
     if (force.conductivity.alpha_u > S(0) && !F.energy)
       throw InputError(message("Parameters: force.conductivity.alpha_u = ", force.conductivity.alpha_u,
-                               " acts on u: it needs an EOS with an energy equation (", Scene::Eos::name, " has none)"));
+                               " acts on u: it needs an EOS with an energy equation (", Scene::Eos::name,
+                               " has none)"));
   }
 };
 
@@ -83,11 +84,12 @@ std::string describe_viscosity(const Parameters<Scene>& prm) {
     case ViscositySwitch::balsara:
       return message("Monaghan92 alpha=", n(v.alpha), " beta=", n(v.beta), ", Balsara 1995 switch");
     case ViscositySwitch::morris_monaghan:
-      return message("Monaghan92 alpha_max=", n(v.alpha), " beta=", n(v.beta), ", Morris-Monaghan 1997 switch alpha_min=",
-                     n(prm.switches.alpha_min), " sigma=", n(prm.switches.sigma));
+      return message("Monaghan92 alpha_max=", n(v.alpha), " beta=", n(v.beta),
+                     ", Morris-Monaghan 1997 switch alpha_min=", n(prm.switches.alpha_min),
+                     " sigma=", n(prm.switches.sigma));
     case ViscositySwitch::cullen_dehnen:
-      return message("Monaghan92 alpha_max=", n(v.alpha), " beta=", n(v.beta), ", Cullen-Dehnen 2010 switch sigma=",
-                     n(prm.switches.sigma));
+      return message("Monaghan92 alpha_max=", n(v.alpha), " beta=", n(v.beta),
+                     ", Cullen-Dehnen 2010 switch sigma=", n(prm.switches.sigma));
   }
   return "unknown";
 }

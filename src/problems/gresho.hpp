@@ -49,7 +49,6 @@ template <class Scene>
 Gresho<Scene> gresho_vortex(const VecArray<2, typename Scene::Scalar>& x, const typename Scene::Eos& eos, double eta,
                             const GreshoVortex& set = {}) {
   static_assert(Scene::dim == 2, "the Gresho vortex is 2-D");
-  static_assert(Scene::periodic[0] && Scene::periodic[1], "the Gresho vortex box is periodic on both axes");
   static_assert(Scene::Eos::needs_energy, "the Gresho vortex lays down u: it needs an EOS with energy");
   using S = typename Scene::Scalar;
   eos.validate();

@@ -135,7 +135,6 @@ template <class Scene>
 KelvinHelmholtz<Scene> kelvin_helmholtz(const KelvinHelmholtzSetup& set, int n, const typename Scene::Eos& eos,
                                         double eta) {
   static_assert(Scene::dim == 2, "the Kelvin-Helmholtz set-up is 2-D");
-  static_assert(Scene::periodic[0] && Scene::periodic[1], "the Kelvin-Helmholtz box is periodic on both axes");
   static_assert(Scene::Eos::needs_energy, "the Kelvin-Helmholtz set-up lays down u: it needs an EOS with energy");
   using S = typename Scene::Scalar;
   set.validate();

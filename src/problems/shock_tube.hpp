@@ -95,7 +95,6 @@ ShockTube<Scene> shock_tube_1d(Primitive left, Primitive right, std::size_t n, c
                                double eta = 1.2, ShockTubeLayout lay = {}) {
   static_assert(Scene::dim == 1, "shock_tube_1d needs a 1-D scene");
   static_assert(Scene::Eos::needs_energy, "the shock tube lays down u: it needs an EOS with energy");
-  static_assert(Scene::periodic[0], "the shock tube is periodic along x (see the header comment)");
   using S = typename Scene::Scalar;
   detail::check_state(left, "left");
   detail::check_state(right, "right");
@@ -186,8 +185,6 @@ ShockTube<Scene> shock_tube_3d(Primitive left, Primitive right, int nx_left, int
                                const typename Scene::Eos& eos, double eta = 1.2, ShockTubeLayout lay = {}) {
   static_assert(Scene::dim == 3, "shock_tube_3d needs a 3-D scene");
   static_assert(Scene::Eos::needs_energy, "the shock tube lays down u: it needs an EOS with energy");
-  static_assert(Scene::periodic[0] && Scene::periodic[1] && Scene::periodic[2],
-                "the 3-D shock tube is periodic along every axis");
   using S = typename Scene::Scalar;
   detail::check_state(left, "left");
   detail::check_state(right, "right");

@@ -28,7 +28,7 @@ namespace sph::io {
 
 /// What a restart file must agree with besides the hydro scheme.
 struct RestartExpect {
-  std::string scene{};                        ///< the file's scene name (empty: any)
+  std::string scene{};                          ///< the file's scene name (empty: any)
   std::map<std::string, std::string> params{};  ///< each must be in the file's Parameters, equal
 };
 
@@ -38,8 +38,8 @@ inline void check_restart_meta(const std::filesystem::path& file, const Snapshot
                                const RestartExpect& expect) {
   const std::string f = file.string();
   auto mismatch = [&](const char* attribute, const auto& in_file, const auto& in_run) {
-    throw InputError(message("cannot restart from '", f, "': ", attribute, " is ", in_file, " in the file but ",
-                             in_run, " in this run's parameters (restart with the settings of the run that wrote it)"));
+    throw InputError(message("cannot restart from '", f, "': ", attribute, " is ", in_file, " in the file but ", in_run,
+                             " in this run's parameters (restart with the settings of the run that wrote it)"));
   };
   if (got.kernel != want.kernel) mismatch("HydroScheme/Kernel function", got.kernel, want.kernel);
   if (got.kernel_gamma != want.kernel_gamma) mismatch("HydroScheme/Kernel gamma", got.kernel_gamma, want.kernel_gamma);
@@ -57,8 +57,8 @@ inline void check_restart_meta(const std::filesystem::path& file, const Snapshot
   for (const auto& [key, value] : want.params) check_param(key, value);
   for (const auto& [key, value] : expect.params) check_param(key, value);
   if (!expect.scene.empty() && got.scene != expect.scene)
-    throw InputError(message("cannot restart from '", f, "': it was written by scene '", got.scene, "', not '",
-                             expect.scene, "'"));
+    throw InputError(
+        message("cannot restart from '", f, "': it was written by scene '", got.scene, "', not '", expect.scene, "'"));
 }
 }  // namespace detail
 

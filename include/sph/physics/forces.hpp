@@ -70,14 +70,17 @@ void compute_forces(P& p, const Finder& finder, const Physics& ph, const ForcePa
   const S alpha0 = ph.viscosity ? vp.alpha : S(0), beta = ph.viscosity ? vp.beta : S(0);
 
   auto run = [&](const auto& visc, const auto& cond, const auto& xs) {
-    std::apply([&](const auto&... own) { pair_pass<Kernel>(p, finder, sc.hinv, vsig, pressure, visc, cond, xs,
-                                                           detail::bound(own, p)...); },
-               extra);
+    std::apply(
+        [&](const auto&... own) {
+      pair_pass<Kernel>(p, finder, sc.hinv, vsig, pressure, visc, cond, xs, detail::bound(own, p)...);
+        },
+        extra);
   };
   auto with_xsph = [&](const auto& visc, const auto& cond) {
     if constexpr (F.xsph)
       if (prm.xsph.epsilon > S(0)) return run(visc, cond, XsphTerm<Kernel>{p.m.data(), p.rho.data(), prm.xsph.epsilon});
-    if (prm.xsph.epsilon > S(0)) throw InputError("compute_forces: XSPH epsilon > 0 needs the field vxsph (Fields::xsph)");
+    if (prm.xsph.epsilon > S(0))
+      throw InputError("compute_forces: XSPH epsilon > 0 needs the field vxsph (Fields::xsph)");
     run(visc, cond, NoTerm{});
   };
   auto with_conductivity = [&](const auto& visc) {
@@ -91,12 +94,14 @@ void compute_forces(P& p, const Finder& finder, const Physics& ph, const ForcePa
   };
   const S *m = p.m.data(), *rho = p.rho.data(), *cs = p.cs.data(), *h = p.h.data();
   if (sw == ViscositySwitch::none)
-    return with_conductivity(ViscosityTerm<D, S, AlphaFrom::constant>{m, rho, cs, h, nullptr, nullptr, alpha0, beta, vp.eta2});
+    return with_conductivity(
+        ViscosityTerm<D, S, AlphaFrom::constant>{m, rho, cs, h, nullptr, nullptr, alpha0, beta, vp.eta2});
   if constexpr (F.velocity_gradients)
     if (balsara)
       return with_conductivity(
           ViscosityTerm<D, S, AlphaFrom::balsara>{m, rho, cs, h, nullptr, sc.bal.data(), alpha0, beta, vp.eta2});
-  if (balsara) throw InputError("compute_forces: the Balsara switch needs the fields divv, curlv (Fields::velocity_gradients)");
+  if (balsara)
+    throw InputError("compute_forces: the Balsara switch needs the fields divv, curlv (Fields::velocity_gradients)");
   if constexpr (F.alpha)
     return with_conductivity(
         ViscosityTerm<D, S, AlphaFrom::per_particle>{m, rho, cs, h, p.alpha.data(), nullptr, alpha0, beta, vp.eta2});

@@ -38,8 +38,8 @@ constexpr std::string_view name_of(ViscositySwitch s) {
 
 struct Physics {
   DensityMethod density = DensityMethod::summation;
-  bool adaptive_h = true;     ///< h = eta (m/rho)^(1/D); false: h stays as given
-  bool viscosity = true;      ///< Monaghan (1992) artificial viscosity (viscosity.hpp)
+  bool adaptive_h = true;  ///< h = eta (m/rho)^(1/D); false: h stays as given
+  bool viscosity = true;   ///< Monaghan (1992) artificial viscosity (viscosity.hpp)
   ViscositySwitch viscosity_switch = ViscositySwitch::none;
   EnergyForm energy = EnergyForm::symmetric;
   // Conductivity and XSPH are on when their coefficient is: ForceParams::conductivity.alpha_u > 0,

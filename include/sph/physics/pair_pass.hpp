@@ -38,11 +38,11 @@ template <int D, class S>
 struct Pair {
   std::size_t j;
   S r, r2;
-  S rhat[D];       ///< (x_i - x_j)/|x_i - x_j| (zero for i itself)
-  S vij[D];        ///< v_i - v_j
-  S w;             ///< v_ij . rhat
+  S rhat[D];  ///< (x_i - x_j)/|x_i - x_j| (zero for i itself)
+  S vij[D];   ///< v_i - v_j
+  S w;        ///< v_ij . rhat
   S hinv_i, hinv_j;
-  S dWi, dWj;      ///< dW/dr(r, h_i), dW/dr(r, h_j)
+  S dWi, dWj;  ///< dW/dr(r, h_i), dW/dr(r, h_j)
 };
 
 /// What the terms of one pair add up to: the radial acceleration coefficient (a_i += f rhat),
@@ -102,8 +102,7 @@ struct NoContext {
 /// finder.for_all_spans with f(span), through SpanCallback.
 template <int D, class Finder, class S, class F>
 void for_all_spans_erased(const Finder& finder, S support, Query q, const F& f) {
-  const SpanCallback<D, S> cb{[](const void* b, const NeighbourSpan<D, S>& s) { (*static_cast<const F*>(b))(s); },
-                              &f};
+  const SpanCallback<D, S> cb{[](const void* b, const NeighbourSpan<D, S>& s) { (*static_cast<const F*>(b))(s); }, &f};
   finder.for_all_spans(support, q, NoContext{}, cb);
 }
 }  // namespace detail
@@ -156,7 +155,8 @@ void pair_pass(P& p, const Finder& finder, WorkVector<typename P::Scalar>& hinv_
       PairSum<D, S> o;
       [&]<std::size_t... I>(std::index_sequence<I...>) {
         (detail::pair_of(std::get<I>(ts), std::get<I>(own), g, o), ...);
-      }(std::index_sequence_for<T...>{});
+      }
+      (std::index_sequence_for<T...>{});
       const S fa = pair ? o.f : S(0);
       a0 += fa * g.rhat[0];
       if constexpr (D > 1) a1 += fa * g.rhat[1];
@@ -177,7 +177,8 @@ void pair_pass(P& p, const Finder& finder, WorkVector<typename P::Scalar>& hinv_
     }
     [&]<std::size_t... I>(std::index_sequence<I...>) {
       (detail::finish_of(std::get<I>(ts), std::get<I>(own), i, sum), ...);
-    }(std::index_sequence_for<T...>{});
+    }
+    (std::index_sequence_for<T...>{});
     const auto ci = static_cast<Eigen::Index>(i);
     for (int d = 0; d < D; ++d) p.a(d, ci) = sum.a[d];
     if constexpr (energy) p.du[i] = sum.du;

@@ -60,8 +60,8 @@ struct RunResult {
 template <class Scene>
 RunResult run(Simulation<Scene>& sim, const RunOptions<Scene>& opt) {
   if (!std::isfinite(opt.t_end) || !(opt.t_end >= sim.state().time))
-    throw InputError(message("run: t_end = ", opt.t_end, " (must be finite and not before the run's time t = ",
-                             sim.state().time, ")"));
+    throw InputError(message("run: t_end = ", opt.t_end,
+                             " (must be finite and not before the run's time t = ", sim.state().time, ")"));
   if (!opt.outputs.empty() && !opt.write)
     throw InputError("run: RunOptions has an output schedule but no writer (RunOptions::write)");
   RunResult result;
