@@ -50,32 +50,30 @@ int run(const HydroFlags& f, const GreshoFlags& gf) {
   std::map<std::string, std::string> params{{"Flags:--n", std::to_string(gf.n)}, {"Flags:--ics", gf.ics},
                                             {"Run:t_end", message(t_end)}};
   if (gf.ics == "glass") params["Flags:--seed"] = std::to_string(gf.seed);
-  io::SnapshotMeta meta = make_meta<Scene>(program, f, prm, box, params);
+  io::SnapshotInfo info = snapshot_info<Scene>(program, f, std::move(params));
 
   std::optional<Simulation<Scene>> sim;
-  bool restarted = false;
+  const bool restarted = !f.restart.empty();
   double L1_initial = 0, E0 = 0;
   Vec<2, double> P0 = Vec<2, double>::Zero();
-  if (!f.restart.empty()) {
-    Restart<Scene> r;
+  if (restarted) {
+    io::SnapshotMeta meta;
     try {
-      r = read_restart<Scene>(f.restart, meta);
+      sim.emplace(io::restart_from<Scene>(f.restart, prm, restart_expect(info), &meta));
     } catch (const InputError& e) {
       return flag_error(program, {"--restart", e.what()});
     }
     // the initial totals travel with the snapshots (a glass is too dear to rebuild)
     try {
-      E0 = std::stod(r.meta.params.at("Gresho:E_initial"));
-      L1_initial = std::stod(r.meta.params.at("Gresho:L1_initial"));
-      P0 = Vec<2, double>(std::stod(r.meta.params.at("Gresho:Px_initial")),
-                          std::stod(r.meta.params.at("Gresho:Py_initial")));
+      E0 = std::stod(meta.params.at("Gresho:E_initial"));
+      L1_initial = std::stod(meta.params.at("Gresho:L1_initial"));
+      P0 = Vec<2, double>(std::stod(meta.params.at("Gresho:Px_initial")),
+                          std::stod(meta.params.at("Gresho:Py_initial")));
     } catch (const std::exception&) {
       return flag_error(program, {"--restart", "'" + f.restart +
                                                    "' lacks the parameters Gresho:E_initial, L1_initial, Px_initial, "
                                                    "Py_initial (not written by this program?)"});
     }
-    sim.emplace(std::move(r.particles), prm, io::box_of<2, S>(r.meta), r.state);
-    restarted = true;
   } else {
     VecArray<2, S> x;
     if (gf.ics == "hex") {
@@ -98,10 +96,10 @@ int run(const HydroFlags& f, const GreshoFlags& gf) {
     P0 = c0.momentum;
     sim.emplace(std::move(g.particles), prm, box);
   }
-  meta.params["Gresho:E_initial"] = message(E0);
-  meta.params["Gresho:L1_initial"] = message(L1_initial);
-  meta.params["Gresho:Px_initial"] = message(P0[0]);
-  meta.params["Gresho:Py_initial"] = message(P0[1]);
+  info.params["Gresho:E_initial"] = message(E0);
+  info.params["Gresho:L1_initial"] = message(L1_initial);
+  info.params["Gresho:Px_initial"] = message(P0[0]);
+  info.params["Gresho:Py_initial"] = message(P0[1]);
   const std::size_t N = sim->particles().size();
   print_scene<Scene>(program.c_str(), f, N);
   if (restarted) std::printf("restart: from '%s' at t = %g, step %lld\n", f.restart.c_str(), sim->state().time,
@@ -109,7 +107,9 @@ int run(const HydroFlags& f, const GreshoFlags& gf) {
 
   const long long step0 = sim->state().step;
   const auto run0 = std::chrono::steady_clock::now();
-  const auto files = run_with_outputs(*sim, f, t_end, meta, restarted, [](const Simulation<Scene>&) {});
+  Progress progress(t_end, sim->state().time);
+  const auto files =
+      output_names(run::run(*sim, run_options(*sim, f, t_end, info, progress, [](const Simulation<Scene>&) {})));
   const double wall_run = std::chrono::duration<double>(std::chrono::steady_clock::now() - run0).count();
   const long long steps = sim->state().step - step0;
 

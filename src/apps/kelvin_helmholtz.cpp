@@ -12,16 +12,18 @@
 //   kelvin_helmholtz --n 64 --t-end 1 --fit-from 0.5 --fit-to 1
 //   kelvin_helmholtz --kernel wendland-c4 --viscosity monaghan --conductivity 0
 //
-// The growth rates are least-squares slopes of ln M(t) over the samples (one per step) in
-// [--fit-from, --fit-to], the same samples for SPH and linear theory. The seed is not the
-// eigenmode: in linear theory M first falls to 0.8 A (t ~ 0.3) and grows at the eigenmode's rate
-// (2.82) only from t ~ 0.8; the mode saturates near M ~ 0.3. Defaults: the Wendland C4 kernel, the
-// Cullen-Dehnen viscosity switch and Price (2008) conductivity alpha_u = 1 (a contact with a
-// density jump needs it to mix; Price 2008, J. Comput. Phys. 227, 10040). Measured at 64 across,
-// M(t = 1) is 0.13 of linear theory's with the cubic spline, 0.31 with Wendland C4, 0.47 with the
-// Gaussian (3x the cost): SPH at this resolution smooths the L = 0.025 layer over ~2h = 0.04 and
-// grows slower than the layer it was given. Bad command-line input exits with status 2 and one line
-// naming the flag; a run that goes unstable exits with status 3.
+// The growth rates are least-squares slopes of ln M(t) over the samples (one per step; the steps of
+// a landing on an output time give one) in [--fit-from, --fit-to], the same samples for SPH and
+// linear theory. The seed is not the eigenmode: in linear theory M first falls to 0.8 A (t ~ 0.3)
+// and grows at the eigenmode's rate (2.82) only from t ~ 0.8; the mode saturates near M ~ 0.3.
+// Defaults: the Wendland C4 kernel, the Cullen-Dehnen viscosity switch and Price (2008)
+// conductivity alpha_u = 1 (a contact with a density jump needs it to mix; Price 2008, J. Comput.
+// Phys. 227, 10040). Measured at 64 across, M(t = 1) is 0.13 of linear theory's with the cubic
+// spline, 0.31 with Wendland C4, 0.47 with the Gaussian (3x the cost): SPH at this resolution
+// smooths the L = 0.025 layer over ~2h = 0.04 and grows slower than the layer it was given. Bad
+// command-line input exits with status 2 and one line naming the flag; a run that goes unstable
+// exits with status 3.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -66,23 +68,20 @@ int run(const HydroFlags& f, const KhFlags& kf) {
                                             {"KH:amplitude", message(setup.amplitude)},
                                             {"KH:wavelength", message(setup.wavelength)},
                                             {"Run:t_end", message(t_end)}};
-  const io::SnapshotMeta meta = make_meta<Scene>(program, f, prm, box, params);
+  const io::SnapshotInfo info = snapshot_info<Scene>(program, f, std::move(params));
 
   // The set-up is cheap: built even on a restart, for the initial totals.
   auto kh = scenes::kelvin_helmholtz<Scene>(setup, int(kf.n), prm.eos, f.eta_value());
   const auto c0 = conserved(kh.particles);
   const double M0 = scenes::kh_mode_amplitude(kh.particles, setup);  // the seed's, at t = 0
   std::optional<Simulation<Scene>> sim;
-  bool restarted = false;
-  if (!f.restart.empty()) {
-    Restart<Scene> r;
+  const bool restarted = !f.restart.empty();
+  if (restarted) {
     try {
-      r = read_restart<Scene>(f.restart, meta);
+      sim.emplace(io::restart_from<Scene>(f.restart, prm, restart_expect(info)));
     } catch (const InputError& e) {
       return flag_error(program, {"--restart", e.what()});
     }
-    sim.emplace(std::move(r.particles), prm, io::box_of<2, S>(r.meta), r.state);
-    restarted = true;
   } else {
     std::printf("set-up: %zu equal-mass particles (m = %.4g) in %zu layers, McNally et al. (2012) profile\n",
                 kh.particles.size(), kh.mass, kh.layers);
@@ -99,10 +98,29 @@ int run(const HydroFlags& f, const KhFlags& kf) {
   std::vector<double> ts{sim->state().time}, Ms{scenes::kh_mode_amplitude(sim->particles(), setup)};
   const long long step0 = sim->state().step;
   const auto run0 = std::chrono::steady_clock::now();
-  const auto files = run_with_outputs(*sim, f, t_end, meta, restarted, [&](const Simulation<Scene>& s) {
+  Progress progress(t_end, sim->state().time);
+  // One sample of M per step, except that the steps which shorten to land on an output time (or
+  // on t-end: a halved step, then the landing) give one sample, after the landing: the samples
+  // the growth-rate figures were measured with (tests/regression/kelvin_helmholtz.json; a sample
+  // half a step before the landing moves the fit by several per cent at low resolution).
+  const auto outputs = run::OutputSchedule::evenly_spaced(t_end, f.snapshots);
+  auto target_after = [&](double t) {  // where the run loop's next step lands at the latest
+    for (double to : outputs.times())
+      if (to > t) return std::min(to, t_end);
+    return t_end;
+  };
+  RunState before = sim->state();
+  bool landing = false;
+  const auto sample = [&](const Simulation<Scene>& s) {
+    const double target = target_after(before.time);
+    if (2 * before.dt_next > target - before.time) landing = true;  // Simulation::step_towards's rule
+    before = s.state();
+    if (landing && s.state().time < target) return;
+    landing = false;
     ts.push_back(s.state().time);
     Ms.push_back(scenes::kh_mode_amplitude(s.particles(), setup));
-  });
+  };
+  const auto files = output_names(run::run(*sim, run_options(*sim, f, t_end, info, progress, sample)));
   const double wall_run = std::chrono::duration<double>(std::chrono::steady_clock::now() - run0).count();
   const long long steps = sim->state().step - step0;
 

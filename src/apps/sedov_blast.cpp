@@ -91,19 +91,16 @@ int run(const HydroFlags& f, const SedovFlags& sf) {
                                             {"Sedov:p0", message(setup.p0)},
                                             {"Run:t_end", message(t_end)}};
   if (sf.ics == "glass") params["Flags:--seed"] = std::to_string(sf.seed);
-  const io::SnapshotMeta meta = make_meta<Scene>(program, f, prm, box, params);
+  const io::SnapshotInfo info = snapshot_info<Scene>(program, f, std::move(params));
 
   std::optional<Simulation<Scene>> sim;
-  bool restarted = false;
-  if (!f.restart.empty()) {
-    Restart<Scene> r;
+  const bool restarted = !f.restart.empty();
+  if (restarted) {
     try {
-      r = read_restart<Scene>(f.restart, meta);
+      sim.emplace(io::restart_from<Scene>(f.restart, prm, restart_expect(info)));
     } catch (const InputError& e) {
       return flag_error(program, {"--restart", e.what()});
     }
-    sim.emplace(std::move(r.particles), prm, io::box_of<D, S>(r.meta), r.state);
-    restarted = true;
   } else {
     auto blast = scenes::sedov_blast<Scene>(positions<D, S>(box, sf), box, setup, prm.eos, f.eta_value());
     std::printf("blast: E = %g into %zu particles within %.3g of the centre (cubic-spline weights, h_inj = %.3g)\n",
@@ -120,7 +117,9 @@ int run(const HydroFlags& f, const SedovFlags& sf) {
 
   const long long step0 = sim->state().step;
   const auto run0 = std::chrono::steady_clock::now();
-  const auto files = run_with_outputs(*sim, f, t_end, meta, restarted, [](const Simulation<Scene>&) {});
+  Progress progress(t_end, sim->state().time);
+  const auto files =
+      output_names(run::run(*sim, run_options(*sim, f, t_end, info, progress, [](const Simulation<Scene>&) {})));
   const double wall_run = std::chrono::duration<double>(std::chrono::steady_clock::now() - run0).count();
   const long long steps = sim->state().step - step0;
 

@@ -130,7 +130,6 @@ void write_exact_csv(const std::filesystem::path& file, const analytic::ExactRie
 
 template <class Scene>
 int run(const HydroFlags& f, const TubeFlags& tf, Parameters<Scene> prm) {
-  using S = typename Scene::Scalar;
   constexpr int D = Scene::dim;
   const auto wall0 = std::chrono::steady_clock::now();
   const double t_end = *f.t_end;
@@ -151,26 +150,22 @@ int run(const HydroFlags& f, const TubeFlags& tf, Parameters<Scene> prm) {
     }
   }();
 
-  std::map<std::string, std::string> params{{"Flags:--dim", std::to_string(D)},
-                                            {"Flags:--particles", std::to_string(tf.particles)},
-                                            {"Flags:--left", message(tf.left.rho, ",", tf.left.v, ",", tf.left.p)},
-                                            {"Flags:--right", message(tf.right.rho, ",", tf.right.v, ",", tf.right.p)},
-                                            {"Run:t_end", message(t_end)}};
-  Box<D, double> box;
-  for (int d = 0; d < D; ++d) box.lo[d] = double(tube.box.lo[d]), box.hi[d] = double(tube.box.hi[d]), box.periodic[d] = true;
-  const io::SnapshotMeta meta = make_meta<Scene>(program, f, prm, box, params);
+  const io::SnapshotInfo info = snapshot_info<Scene>(
+      program, f,
+      {{"Flags:--dim", std::to_string(D)},
+       {"Flags:--particles", std::to_string(tf.particles)},
+       {"Flags:--left", message(tf.left.rho, ",", tf.left.v, ",", tf.left.p)},
+       {"Flags:--right", message(tf.right.rho, ",", tf.right.v, ",", tf.right.p)},
+       {"Run:t_end", message(t_end)}});
 
   std::optional<Simulation<Scene>> sim;
-  bool restarted = false;
-  if (!f.restart.empty()) {
-    Restart<Scene> r;
+  const bool restarted = !f.restart.empty();
+  if (restarted) {
     try {
-      r = read_restart<Scene>(f.restart, meta);
+      sim.emplace(io::restart_from<Scene>(f.restart, prm, restart_expect(info)));
     } catch (const InputError& e) {
       return flag_error(program, {"--restart", e.what()});
     }
-    sim.emplace(std::move(r.particles), prm, io::box_of<D, S>(r.meta), r.state);
-    restarted = true;
   } else {
     sim.emplace(std::move(tube.particles), prm, tube.box);
   }
@@ -188,7 +183,9 @@ int run(const HydroFlags& f, const TubeFlags& tf, Parameters<Scene> prm) {
                 static_cast<long long>(sim->state().step));
   std::fflush(stdout);
 
-  const auto files = run_with_outputs(*sim, f, t_end, meta, restarted, [](const Simulation<Scene>&) {});
+  Progress progress(t_end, sim->state().time);
+  const auto files =
+      output_names(run::run(*sim, run_options(*sim, f, t_end, info, progress, [](const Simulation<Scene>&) {})));
 
   // ---- figures ----
   const double t = sim->state().time;

@@ -7,8 +7,10 @@
 //     choice, each (D, kernel) a scene compiled once in the engine library
 //     (src/engine/program_scenes.hpp); viscosity and its switch, conductivity and XSPH are run-time
 //     values of Parameters (make_parameters);
-//   - the output schedule (K snapshots evenly spaced up to t-end, plus the initial state; steps
-//     shortened to land on them), HDF5 snapshots with the restart group, restarts;
+//   - the run of --snapshots / --out / --restart on the library's run loop (sph/run/run_loop.hpp:
+//     K snapshots evenly spaced up to t-end, plus the initial state; steps shortened to land on
+//     them; HDF5 snapshots with the restart group, io::restart_from), with what the snapshots
+//     record of the program (snapshot_info: its name, set-up and "Flags:--name" parameters);
 //   - the memory-per-particle line printed at start, and the one-line JSON of the figures.
 //
 // "--viscosity switch" is the Cullen & Dehnen (2010, MNRAS 408, 669) switch: it keeps alpha at
@@ -25,6 +27,7 @@
 #include <omp.h>
 #endif
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -41,11 +44,16 @@
 #include "progress.hpp"
 #include "sph/core/errors.hpp"
 #include "sph/integrate/diagnostics.hpp"
+#include "sph/io/simulation_restart.hpp"
+#include "sph/io/simulation_snapshot.hpp"
 #include "sph/io/snapshot.hpp"
 #include "sph/kernels/cubic_spline.hpp"
 #include "sph/kernels/gaussian.hpp"
 #include "sph/kernels/wendland.hpp"
 #include "sph/physics/eos.hpp"
+#include "sph/run/output_schedule.hpp"
+#include "sph/run/run_loop.hpp"
+#include "sph/run/snapshot_files.hpp"
 #include "sph/scene.hpp"
 #include "sph/simulation.hpp"
 #include "sph/tree/octree.hpp"
@@ -251,110 +259,48 @@ std::map<std::string, std::string> physics_flags(const HydroFlags& f) {
           {"Flags:--gamma", num(f.gamma)}};
 }
 
+/// What a snapshot records besides the Simulation (which gives the kernel, gamma, eta, viscosity,
+/// box and time): the program's name and its parameters, with physics_flags<Scene>(f) merged in
+/// (a program's own entry of the same name wins).
 template <class Scene>
-io::SnapshotMeta make_meta(const std::string& program, const HydroFlags& f, const Parameters<Scene>& prm,
-                           const Box<Scene::dim, double>& box, std::map<std::string, std::string> params) {
-  io::SnapshotMeta meta;
-  meta.scene = program;
-  io::set_kernel<typename Scene::Kernel>(meta);
-  meta.gamma = f.gamma;
-  meta.eta = f.eta_value();
-  meta.viscosity = describe_viscosity(prm);
+io::SnapshotInfo snapshot_info(const std::string& program, const HydroFlags& f,
+                               std::map<std::string, std::string> params) {
   for (auto& [k, v] : physics_flags<Scene>(f)) params.emplace(k, v);
-  meta.params = std::move(params);
-  io::set_box(meta, box);
-  return meta;
+  return io::SnapshotInfo{.scene = program, .params = std::move(params)};
 }
 
-/// The state saved in a snapshot, checked against this run: same scene (store kind, checked by
-/// read_snapshot), same physics flags and set-up flags (each mismatch names its flag).
-template <class Scene>
-struct Restart {
-  typename Scene::Particles particles;
-  RunState state;
-  io::SnapshotMeta meta;
-};
-
-template <class Scene>
-Restart<Scene> read_restart(const std::string& file, const io::SnapshotMeta& expected) {
-  Restart<Scene> r;
-  r.particles = io::read_snapshot<typename Scene::Particles>(file, &r.meta, &r.state);
-  for (const auto& [key, value] : expected.params) {
-    if (key.rfind("Flags:", 0) != 0) continue;
-    const auto it = r.meta.params.find(key);
-    const std::string flag = key.substr(6);
-    if (it == r.meta.params.end())
-      throw InputError(message("'", file, "' does not record ", flag, " (not written by this program?)"));
-    if (it->second != value)
-      throw InputError(message("'", file, "' was written with ", flag, " ", it->second, ", this run has ", flag, " ",
-                               value, ": restart with the flags of the run that wrote it"));
-  }
-  if (r.meta.scene != expected.scene)
-    throw InputError(message("'", file, "' was written by '", r.meta.scene, "', not by ", expected.scene));
-  return r;
+/// What a restart file must agree with besides the hydro scheme: the program that wrote it and
+/// every "Flags:--name" entry of `info` (the physics and set-up flags; not e.g. Run:t_end, which a
+/// restart may change).
+inline io::RestartExpect restart_expect(const io::SnapshotInfo& info) {
+  io::RestartExpect e{.scene = info.scene};
+  for (const auto& [key, value] : info.params)
+    if (key.rfind("Flags:", 0) == 0) e.params.emplace(key, value);
+  return e;
 }
 
-/// K snapshots at t_k = k t_end / K, k = 0..K.
-struct OutputSchedule {
-  double t_end = 1;
-  int count = 1;  ///< K (0: no snapshots)
-  double time(int k) const { return k == count ? t_end : t_end * k / count; }
-  /// The first k with t_k > t (t_k >= t when inclusive).
-  int first_after(double t, bool inclusive) const {
-    for (int k = 0; k <= count; ++k)
-      if (inclusive ? time(k) >= t : time(k) > t) return k;
-    return count + 1;
-  }
-};
-
-/// DIR/snapshot_kkkk.hdf5.
-inline std::filesystem::path snapshot_file(const HydroFlags& f, int k) {
-  char name[64];
-  std::snprintf(name, sizeof name, "snapshot_%04d.hdf5", k);
-  return std::filesystem::path(f.out) / name;
-}
-
-/// Advance `sim` to t_end, writing the scheduled snapshots (the initial one too when the run
-/// starts at t = 0 without a restart), calling on_step(sim) after every step, with progress on
-/// stderr. Landing on output times follows Simulation::advance_to exactly (a step that would
-/// overshoot is shortened, one that would leave a sliver is halved first), so a run with
-/// snapshots takes the same steps as Simulation::advance_to would between them.
+/// The run of the common flags: K = --snapshots outputs evenly spaced up to t_end (the initial
+/// state too on a fresh run; a restart continues after the output it was written as), written
+/// to --out/snapshot_kkkk.hdf5 with `info`; after every step on_step(sim), then `progress`.
+/// A restart already at or past t_end takes no step and writes nothing.
 template <class Scene, class OnStep>
-std::vector<std::string> run_with_outputs(Simulation<Scene>& sim, const HydroFlags& f, double t_end,
-                                          io::SnapshotMeta meta, bool restarted, OnStep&& on_step) {
-  std::vector<std::string> written;
-  const OutputSchedule sched{t_end, f.snapshots};
-  auto write = [&](int k) {
-    if (f.snapshots == 0) return;
-    RunState rs = sim.state();
-    rs.outputs_written = k + 1;
-    meta.time = rs.time;
-    const auto path = snapshot_file(f, k);
-    io::write_snapshot(path, sim.particles(), meta, &rs);
-    written.push_back(path.string());
+run::RunOptions<Scene> run_options(const Simulation<Scene>& sim, const HydroFlags& f, double t_end,
+                                   const io::SnapshotInfo& info, Progress& progress, OnStep on_step) {
+  run::RunOptions<Scene> opt{.t_end = std::max(t_end, sim.state().time),
+                             .outputs = run::OutputSchedule::evenly_spaced(t_end, f.snapshots)};
+  if (f.snapshots > 0) opt.write = run::snapshot_writer<Scene>(f.out, info);
+  opt.on_step = [&progress, on_step = std::move(on_step)](const Simulation<Scene>& s) {
+    on_step(s);
+    progress.update(s.state().step, s.state().time, s.state().dt);
   };
-  Progress progress(t_end, sim.state().time);
-  int next = sched.first_after(sim.state().time, !restarted);
-  if (f.snapshots > 0 && next == 0 && sim.state().time == 0) write(next++);
-  auto advance_to = [&](double t) {
-    while (sim.state().time < t) {
-      const double dt = sim.state().dt_next, remaining = t - sim.state().time;
-      if (2 * dt > remaining) sim.advance_to(t);  // the landing (and a halved step before it)
-      else sim.step();
-      on_step(sim);
-      progress.update(sim.state().step, sim.state().time, sim.state().dt);
-    }
-  };
-  if (f.snapshots == 0) {
-    advance_to(t_end);
-    return written;
-  }
-  for (; next <= sched.count; ++next) {
-    advance_to(sched.time(next));
-    write(next);
-  }
-  if (sim.state().time < t_end) advance_to(t_end);
-  return written;
+  return opt;
+}
+
+/// The files the run wrote, in order.
+inline std::vector<std::string> output_names(const run::RunResult& result) {
+  std::vector<std::string> names;
+  for (const auto& o : result.outputs) names.push_back(o.name);
+  return names;
 }
 
 // ---- the figures -------------------------------------------------------------------------
