@@ -26,20 +26,24 @@ if ((${#missing[@]})); then
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 fi
 
-build() {  # build PRESET
-  if [ ! -f "build/$1/CMakeCache.txt" ]; then
-    cmake --preset "$1" >/dev/null
+build() {  # build PRESET [TARGET...]
+  local preset=$1
+  shift
+  if [ ! -f "build/$preset/CMakeCache.txt" ]; then
+    cmake --preset "$preset" >/dev/null
   fi
-  if ! cmake --build --preset "$1" >"build/$1/build.log" 2>&1; then
-    cat "build/$1/build.log" >&2
-    echo "bootstrap: build failed (log: build/$1/build.log)" >&2
+  local targets=()
+  (($#)) && targets=(--target "$@")
+  if ! cmake --build --preset "$preset" "${targets[@]}" >"build/$preset/build.log" 2>&1; then
+    cat "build/$preset/build.log" >&2
+    echo "bootstrap: build failed (log: build/$preset/build.log)" >&2
     exit 1
   fi
 }
 
 case "$mode" in
   run)
-    build release
+    build release sod_shock_tube  # only what the default scene runs
     out=output/sod_shock_tube
     ./build/release/bin/sod_shock_tube --out "$out" "$@"
     # The profile picture of the final snapshot against the exact solution (Debian's python3).

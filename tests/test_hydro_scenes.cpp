@@ -55,7 +55,7 @@ TEST_CASE("Sedov set-up: the energy put in is E + u0 M, spread over the particle
   CHECK(std::abs(cx) < 1e-12 * set.E);  // centred: the lattice is symmetric about (0.5, 0.5, 0.5)
 }
 
-TEST_CASE("Sedov measurements: the L1 of exact densities is 0, a shift by d gives d; the peak of a parabola") {
+TEST_CASE("Sedov measurements: the L1 of exact densities is 0, a shift by d gives d, the peak of a parabola") {
   const auto box = unit_periodic_box<3>();
   sph::IdealGas<double> eos;
   auto b = sph::scenes::sedov_blast<Sedov3>(sph::ics::cubic_lattice<3>(box, 16), box, {}, eos, 1.2);
@@ -99,7 +99,7 @@ TEST_CASE("Gresho vortex: the pressure balances the rotation, dp/dr = rho v_phi^
   CHECK(G::v_phi(0.2) == Approx(1.0));
 }
 
-TEST_CASE("Gresho vortex: the set-up has L1(v_phi) = 0; scaling v by 1 + e gives e <|v_phi|>") {
+TEST_CASE("Gresho vortex: the set-up has L1(v_phi) = 0, scaling v by 1 + e gives e <|v_phi|>") {
   sph::IdealGas<double> eos;
   auto g = sph::scenes::gresho_vortex<Flat2>(sph::ics::cubic_lattice<2>(unit_periodic_box<2>(), 32), eos, 1.2);
   std::size_t n = 0;

@@ -162,7 +162,7 @@ TEST_CASE("Lax-Wendroff on Sod with a forced dt: Courant 1.1 blows up, 0.9 runs 
 }
 
 TEST_CASE("Sod without artificial viscosity: Lax-Wendroff and operator split overshoot behind "
-          "the shock; with it they do not",
+          "the shock, with it they do not",
           "[stability][grid][viscosity][sod]") {
   // Stated sizes (v overshoot above u*, as a fraction of u*; excess total variation of v):
   //   Lax-Wendroff, nu = 0:           overshoot > 15 %, excess TV > 40 %, not shrinking with N
@@ -198,7 +198,7 @@ TEST_CASE("Sod without artificial viscosity: Lax-Wendroff and operator split ove
 }
 
 TEST_CASE("Strong shock, pressure ratio 1e5 (Toro's test 3): bare Lax-Wendroff dies at once, "
-          "Lapidus viscosity only on coarse grids; operator split and Godunov converge",
+          "Lapidus viscosity only on coarse grids, operator split and Godunov converge",
           "[stability][grid][strong-shock]") {
   // Left (1, 0, 1000), right (1, 0, 0.01), t = 0.012 (Toro 2009, table 4.1, test 3).
   const Primitive L{1, 0, 1000}, R{1, 0, 0.01};

@@ -92,7 +92,7 @@ ShockMeasures sod_measures(const Physics& ph, std::size_t n, double t) {
 }  // namespace
 
 TEST_CASE("SPH Sod without artificial viscosity: particles interpenetrate at the shock and the "
-          "post-shock velocity is noisy; with viscosity neither",
+          "post-shock velocity is noisy, and with viscosity neither",
           "[stability][sph][sod][viscosity]") {
   // Stated sizes, N = 432 and 864 in the tube, t = 0.2 (measured: closest approach 0.30, 0.23
   // without viscosity, 0.74, 0.64 with; noise 46 %, 53 % without, 0.3 %, 0.03 % with):

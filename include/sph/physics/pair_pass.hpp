@@ -10,7 +10,8 @@
 //                                                           the pair equation: adds into out
 //   void finish(const Own& i, std::size_t i, ParticleSum<D, S>& sum) const;
 //                                                           adds into i's totals after its pairs
-// and reads j's fields from the store by g.j. Terms that need the store get it from
+// and reads j's fields from the store by g.j. A term that reads nothing of i may leave out Own and
+// write pair(g, out) and finish(i, sum). Terms that need the store get it from
 // `bind(const P& p) const`, which returns the term to use for this pass (the engine's terms are
 // built bound; a scene's own terms, Parameters::terms, are bound by the engine when they have it).
 // A term without `pair` (an external acceleration, say) costs nothing in the pair loop.
@@ -76,10 +77,12 @@ auto own_of(const T& t, std::size_t i) {
 template <class T, class O, class G, class Out>
 void pair_of(const T& t, const O& o, const G& g, Out& out) {
   if constexpr (requires { t.pair(o, g, out); }) t.pair(o, g, out);
+  else if constexpr (requires { t.pair(g, out); }) t.pair(g, out);  // a term that reads nothing of i
 }
 template <class T, class O, class Sum>
 void finish_of(const T& t, const O& o, std::size_t i, Sum& s) {
   if constexpr (requires { t.finish(o, i, s); }) t.finish(o, i, s);
+  else if constexpr (requires { t.finish(i, s); }) t.finish(i, s);  // a term that reads nothing of i
 }
 template <class T, class P>
 decltype(auto) bound(const T& t, const P& p) {
