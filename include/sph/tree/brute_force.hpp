@@ -1,6 +1,7 @@
 #pragma once
 // All-pairs neighbour finder: O(N^2), exact by construction. The oracle the octree is tested
-// against, and a fine choice below a few hundred particles.
+// against, and a fine choice below a few hundred particles. It meets NeighbourFinder
+// (tree/neighbour_query.hpp) and never reorders anything.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -16,11 +17,16 @@ namespace sph {
 template <int D, class S = double>
 class BruteForce {
  public:
+  /// Copy positions, smoothing lengths and the box; any order will do.
+  void build(const VecArray<D, S>& x, const std::vector<S>& h, const Box<D, S>& box) {
+    x_ = x;
+    h_ = h;
+    box_ = box;
+  }
+  /// build(particles.x, particles.h, box); the store is not reordered.
   template <class P>
   void build(P& particles, const Box<D, S>& box) {
-    x_ = particles.x;
-    h_ = particles.h;
-    box_ = box;
+    build(particles.x, particles.h, box);
   }
   void refit_h(const std::vector<S>& h) { h_ = h; }
   std::size_t size() const { return h_.size(); }

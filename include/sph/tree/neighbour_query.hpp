@@ -1,35 +1,32 @@
 #pragma once
-// The interface every neighbour finder provides (BruteForce in tree/brute_force.hpp, Octree in
-// tree/octree.hpp), so physics loops are written once against it.
+// What the engine needs of a neighbour finder: the concept NeighbourFinder, the query kinds and
+// the span of one particle's neighbours. Octree (tree/octree.hpp) and BruteForce
+// (tree/brute_force.hpp, the test oracle) meet it, so physics loops are written once against it.
 //
-//   template <class P> void build(P& particles, const Box<D,S>& box);
-//        Index the particles' positions and smoothing lengths. May reorder the store
-//        (P::permute) so that neighbours are near in memory; BruteForce does not.
-//   void refit_h(const std::vector<S>& h);
-//        h changed, positions did not: refresh what the symmetric query needs.
-//   template <class F> void for_each_neighbour(Index i, S radius, F&& f) const;
-//        f(Index j, const Vec<D,S>& rij, S r2) for every j, i itself included (r = 0), and for
-//        every periodic image of j, with |r_ij| < radius; r_ij = r_i - r_j(image).
-//   template <class F> void for_each_neighbour_symmetric(Index i, S support, F&& f) const;
-//        the same for |r_ij| < support * max(h_i, h_j).
-//   template <class F> void for_all(S support, Query q, F&& f) const;
-//        for every particle i (in parallel with OpenMP), every neighbour as above for query q,
-//        calling f(Index i, Index j, const Vec<D,S>& rij, S r2). All calls for one i come from
-//        one thread, in an order that does not depend on the number of threads, so per-particle
-//        sums accumulated in f are bit-identical whatever the thread count.
-//   template <class Make, class F, class Done>
-//   void for_all_particles(S support, Query q, Make&& make, F&& f, Done&& done) const;
-//        the same walk with per-thread state ctx = make() (once per thread): f(ctx, i, j, rij, r2)
-//        for each neighbour of i, then done(ctx, i), all on one thread.
-//   template <class Make, class F>
-//   void for_all_spans(S support, Query q, Make&& make, F&& f) const;
-//        the same walk, handing over all of i's neighbours at once: f(ctx, span) with a
-//        NeighbourSpan (structure of arrays, in for_all's order), so that a loop over them can
-//        be vectorised. The span's arrays belong to the finder and last until f returns.
+// The engine orders the store along the curve itself (tree/curve_order.hpp); a finder only reads
+// positions and h:
+//   F f;                                  default-constructible
+//   f.build(x, h, box);                   index the positions x (D x N) and smoothing lengths h
+//                                         in the domain box; reorders nothing
+//   f.refit_h(h);                         h changed, positions did not
+//   f.size();                             number of particles indexed
+//   f.for_each_neighbour(i, radius, g);   g(Index j, const Vec<D,S>& r_ij, S r2) for every j,
+//                                         i itself included (r = 0), and every periodic image
+//                                         of j, with |r_ij| < radius; r_ij = r_i - r_j(image)
+//   f.for_all_spans(support, q, make, g); for every particle i, in parallel (OpenMP): once per
+//                                         thread ctx = make(), then g(ctx, span) with all of
+//                                         i's neighbours under query q (a NeighbourSpan, in an
+//                                         order that does not depend on the thread count),
+//                                         on one thread; the span's arrays last until g returns
+// Both finders offer more on top (for_each_neighbour_symmetric, for_all, for_all_particles;
+// the octree also neighbour_lists), see their headers.
 #include <array>
+#include <concepts>
 #include <cstddef>
 #include <cstdint>
+#include <vector>
 
+#include "sph/core/box.hpp"
 #include "sph/core/types.hpp"
 
 namespace sph {
@@ -55,5 +52,33 @@ struct NeighbourSpan {
     return r;
   }
 };
+
+namespace detail {
+// Stand-ins for the callables the engine passes, to state the concept.
+template <int D, class S>
+struct PairVisitor {
+  void operator()(Index, const Vec<D, S>&, S) const {}
+};
+struct MakeContext {
+  int operator()() const { return 0; }
+};
+template <int D, class S>
+struct SpanVisitor {
+  void operator()(int&, const NeighbourSpan<D, S>&) const {}
+};
+}  // namespace detail
+
+/// A neighbour finder in D dimensions with scalar S (see the header comment).
+template <class F, int D, class S>
+concept NeighbourFinder =
+    std::default_initializable<F> &&
+    requires(F& f, const F& cf, const VecArray<D, S>& x, const std::vector<S>& h, const Box<D, S>& box, Index i, S r,
+             Query q) {
+      f.build(x, h, box);
+      f.refit_h(h);
+      { cf.size() } -> std::convertible_to<std::size_t>;
+      cf.for_each_neighbour(i, r, detail::PairVisitor<D, S>{});
+      cf.for_all_spans(r, q, detail::MakeContext{}, detail::SpanVisitor<D, S>{});
+    };
 
 }  // namespace sph

@@ -1,37 +1,23 @@
 #pragma once
 // The engine's neighbour finder: a 2^D-tree (binary tree, quadtree, octree for D = 1, 2, 3)
-// over Morton-sorted particles, exact, open or periodic along any subset of axes. It implements
-// tree/neighbour_query.hpp, the interface BruteForce implements, and is tested against it.
+// over particles in Morton-curve order, exact, open or periodic along any subset of axes. It
+// meets NeighbourFinder (tree/neighbour_query.hpp), as BruteForce does, and is tested against it.
+// This header is the tree as data and its build; the walk over it is tree/traversal.hpp, and the
+// neighbour queries, written on that walk, are tree/neighbour_search.hpp.
 //
-// Build (every step, so it is O(N) apart from the sort):
-//   1. check the box and every particle (NaN or outside the box: InputError naming it);
-//   2. Morton keys (tree/sfc.hpp), stable radix sort, and reorder the particle store itself
-//      along the curve with P::permute, so that tree nodes are contiguous index ranges
-//      [first, first + count) and neighbours are near in memory (Warren & Salmon 1993,
-//      Supercomputing '93, 12, section 2);
-//   3. split key ranges top down at the highest differing key digit (so chains of one-child
+// Build (every step, O(N)): build(x, h, box) reads positions and h in curve order (the order
+// order_along_curve of tree/curve_order.hpp gives the store; it reorders nothing itself) and
+//   1. checks the box and every particle (NaN or outside the box, bad h: InputError naming it)
+//      and that the Morton keys are non-decreasing;
+//   2. splits key ranges top down at the highest differing key digit (so chains of one-child
 //      nodes never exist and the depth is bounded by the key's 63 / D digits, whatever the
 //      clustering); a range of at most `bucket_size` particles, or of identical keys, is a leaf.
-//   Nodes are stored flat in depth-first order; `skip` is the index just past a node's subtree,
-//   so a walk needs no stack: open a node -> go to index + 1, prune it -> go to skip.
-//   Each node keeps the tight bounding box of its particles (float, rounded outwards) and the
-//   largest h inside it (rounded up), which is what the symmetric query prunes with.
-//
-// Queries. A pair (i, j, image k) is a neighbour when r_ij = (x_i - x_j) + k L has
-//   |r_ij| < support h_i                   (gather, Query::gather)
-//   |r_ij| < support max(h_i, h_j)          (symmetric, Query::symmetric)
-// with k = 0 along open axes and every integer k along periodic ones (minimum image when the
-// radius is below L/2; several images of one j when it is not, exactly as BruteForce). The
-// decision is taken on r_ij^2 computed in S from the S coordinates, the same formula as the
-// brute force; the float node boxes only prune, with a tolerance of a few ulps of the box
-// coordinates, so they never drop a pair.
-// for_all and neighbour_lists walk the tree once per group, the largest node of at most
-// `group_size` particles (Barnes 1990, J. Comput. Phys. 87, 161: one walk serves a group of
-// nearby particles). The walk lists the candidate leaves' particles as chunks of 8 consecutive
-// particles (tree order), each with a precomputed bounding box; every particle of the group
-// then culls those chunks against its own sphere and tests the survivors' particles exactly,
-// eight at a time (tree/candidate_filter.hpp: AVX-512 when available, scalar otherwise), and
-// f receives its hits (a NeighbourSpan) in candidate order, which depends on the tree alone.
+// build(particles, box) is order_along_curve followed by the same tree build.
+// Data (public, read-only): the nodes, flat in depth-first order with skip indices
+// (tree/traversal.hpp), each with the tight bounding box of its particles (float, rounded
+// outwards) and the largest h inside it (rounded up); the query groups (the largest nodes of at
+// most `group_size` particles); the chunks of 8 consecutive particles with their boxes and
+// largest h; and copies of x and h in curve order, one array per axis.
 #include <algorithm>
 #include <array>
 #include <bit>
@@ -48,9 +34,12 @@
 #include "sph/core/page_allocator.hpp"
 #include "sph/core/types.hpp"
 #include "sph/tree/candidate_filter.hpp"
+#include "sph/tree/curve_order.hpp"
 #include "sph/tree/neighbour_lists.hpp"
 #include "sph/tree/neighbour_query.hpp"
+#include "sph/tree/neighbour_search.hpp"
 #include "sph/tree/sfc.hpp"
+#include "sph/tree/traversal.hpp"
 
 namespace sph {
 
@@ -58,14 +47,11 @@ template <int D, class S = double>
   requires ValidDim<D> && std::is_floating_point_v<S>
 class Octree {
  public:
-  /// One node of the tree; particles [first, first + count) in tree (= store) order.
-  struct Node {
-    std::array<float, D> lo, hi;  ///< bounding box of the node's particles, rounded outwards
-    float hmax;                   ///< largest h of the node's particles, rounded up
-    std::uint32_t first, count;
-    std::uint32_t skip;  ///< index of the first node after this subtree; a leaf has skip = self + 1
-  };
-  /// Wall time of the phases of the last build, in seconds.
+  static constexpr int dim = D;
+  using Scalar = S;
+  using Node = TreeNode<D>;
+  /// Wall time of the phases of the last build, in seconds (keys_s includes the input checks;
+  /// sort_s and permute_s are zero for build(x, h, box), which does not sort).
   struct BuildTimings {
     double keys_s = 0, sort_s = 0, permute_s = 0, tree_s = 0;
     double total() const { return keys_s + sort_s + permute_s + tree_s; }
@@ -96,81 +82,51 @@ class Octree {
   }
   std::size_t group_size() const { return group_; }
 
-  /// Index the particles and reorder the store along the Morton curve: afterwards particle k
-  /// of the store is the particle permutation()[k] of the store before the call.
-  /// Throws InputError for a degenerate box, a position that is NaN or outside the box, or a
-  /// smoothing length that is NaN, infinite or negative; the store is then left untouched and
-  /// the tree empty.
-  template <class P>
-  void build(P& particles, const Box<D, S>& box) {
+  // ---- build -----------------------------------------------------------------------------------
+
+  /// Index positions x and smoothing lengths h, which must be in curve order (particle k has
+  /// the k-th smallest Morton key of `box`, as order_along_curve leaves the store); nothing is
+  /// reordered, and particle indices are those of x. Throws InputError for a degenerate box, a
+  /// position that is NaN or outside the box, an h that is NaN, infinite or negative, or keys
+  /// out of order (naming the first particle out of order); the tree is then empty.
+  void build(const VecArray<D, S>& x, const std::vector<S>& h, const Box<D, S>& box) {
     using clock = std::chrono::steady_clock;
     const auto t0 = clock::now();
     clear();
-    set_box(box);
-    const std::size_t n = particles.h.size();
-    if (static_cast<std::size_t>(particles.x.cols()) != n)
-      throw InputError(message("Octree::build: ", particles.x.cols(), " positions but ", n, " smoothing lengths"));
-    if (n > std::numeric_limits<std::uint32_t>::max() - 1)
-      throw InputError(message("Octree::build: ", n, " particles, at most 2^32 - 2 supported"));
-    const MortonMap<D, S> map(box);
-    keys_.resize(n);
-    // Keys in parallel; a bad particle is remembered (the lowest index, whatever the thread
-    // count) and reported after the loop, since nothing may be thrown out of an OpenMP region.
-    long long bad = static_cast<long long>(n);
-#pragma omp parallel for schedule(static) reduction(min : bad)
-    for (long long ii = 0; ii < static_cast<long long>(n); ++ii) {
-      const auto i = static_cast<std::size_t>(ii);
-      std::array<std::uint64_t, D> c;
-      bool ok = true;
-      for (int d = 0; d < D; ++d) {
-        const S xd = particles.x(d, static_cast<Eigen::Index>(i));
-        ok = ok && xd >= box.lo[d] && xd <= box.hi[d];
-        c[d] = ok ? map.cell_1d(d, xd) : 0;
-      }
-      const S hi = particles.h[i];
-      ok = ok && hi >= 0 && std::isfinite(hi);
-      if (!ok) bad = std::min(bad, ii);
-      keys_[i] = {morton_encode<D>(c), static_cast<std::uint32_t>(i)};
-    }
-    if (bad < static_cast<long long>(n)) throw bad_particle(particles, static_cast<std::size_t>(bad));
-    n_ = n;
+    const std::size_t bad = detail::curve_keys(who_build, x, h, box, keys_);
+    const std::size_t n = keys_.size();
+    if (bad < n) throw detail::bad_particle(who_build, x, h, box, bad, std::string());
+    long long unordered = static_cast<long long>(n);
+#pragma omp parallel for schedule(static) reduction(min : unordered)
+    for (long long k = 1; k < static_cast<long long>(n); ++k)
+      if (keys_[static_cast<std::size_t>(k) - 1].key > keys_[static_cast<std::size_t>(k)].key)
+        unordered = std::min(unordered, k);
+    if (unordered < static_cast<long long>(n))
+      throw InputError(message(who_build, ": particle ", unordered, " is out of curve order (its Morton key is below ",
+                               "that of particle ", unordered - 1, "): call order_along_curve(particles, box) first"));
     const auto t1 = clock::now();
-    radix_sort(keys_, tmp_, D * morton_bits<D>);
-    perm_.resize(n);
-    bool identity = true;
-    for (std::size_t k = 0; k < n; ++k) {
-      perm_[k] = keys_[k].index;
-      identity = identity && perm_[k] == k;
-    }
+    index_sorted(x, h, box);
     const auto t2 = clock::now();
-    if (!identity) particles.permute(perm_);
-    const auto t3 = clock::now();
-    for (int d = 0; d < D; ++d) x_[d].resize(n);
-    h_.resize(n);
-#pragma omp parallel for schedule(static)
-    for (long long k = 0; k < static_cast<long long>(n); ++k) {
-      for (int d = 0; d < D; ++d) x_[d][static_cast<std::size_t>(k)] = particles.x(d, static_cast<Eigen::Index>(k));
-      h_[static_cast<std::size_t>(k)] = particles.h[static_cast<std::size_t>(k)];
-    }
-    nodes_.clear();
-    nodes_.reserve(4 * n / bucket_ + 16);
-    groups_.clear();
-    if (n > 0) build_node(0, static_cast<std::uint32_t>(n));
-    build_chunks();
-    leaf_count_ = 0;
-    for (std::uint32_t k = 0; k < nodes_.size(); ++k) leaf_count_ += is_leaf(k);
-    make_groups();
-    // The keys are needed by the build alone: give their memory back (2 x 16 bytes a particle)
-    // rather than keep it for the next build, so that it is not held during the walks.
-    release(keys_);
-    release(tmp_);
-    const auto t4 = clock::now();
-    const auto sec = [](auto a, auto b) { return std::chrono::duration<double>(b - a).count(); };
-    timings_ = {sec(t0, t1), sec(t1, t2), sec(t2, t3), sec(t3, t4)};
+    timings_ = {std::chrono::duration<double>(t1 - t0).count(), 0, 0, std::chrono::duration<double>(t2 - t1).count()};
+  }
+
+  /// order_along_curve(particles, box), then build(particles.x, particles.h, box): afterwards
+  /// particle k of the store is the particle permutation()[k] of the store before the call.
+  /// Throws as both do; the store is then left untouched and the tree empty.
+  template <class P>
+  void build(P& particles, const Box<D, S>& box) {
+    using clock = std::chrono::steady_clock;
+    clear();
+    detail::CurveOrderTimings order;
+    detail::order_along_curve(particles, box, who_build, keys_, tmp_, perm_, &order);
+    const auto t0 = clock::now();
+    index_sorted(particles.x, particles.h, box);
+    const auto t1 = clock::now();
+    timings_ = {order.keys_s, order.sort_s, order.permute_s, std::chrono::duration<double>(t1 - t0).count()};
   }
 
   /// The smoothing lengths changed, the positions did not: refresh the copy of h and every
-  /// node's largest h. h is in store order, which after build() is the tree order.
+  /// node's and chunk's largest h. h is in the order of the build.
   void refit_h(const std::vector<S>& h) {
     if (h.size() != n_)
       throw InputError(message("Octree::refit_h: ", h.size(), " smoothing lengths for ", n_, " particles"));
@@ -195,15 +151,37 @@ class Octree {
     }
   }
 
+  // ---- data (read-only) ------------------------------------------------------------------------
+
   std::size_t size() const { return n_; }
-  /// perm[k] = index, before the last build, of the particle now at k.
+  /// perm[k] = index, before the last build(particles, box), of the particle now at k; empty
+  /// after build(x, h, box), which reorders nothing.
   const std::vector<Index>& permutation() const { return perm_; }
+  /// The nodes, depth-first with skip indices (tree/traversal.hpp); nodes()[0] is the root.
   const std::vector<Node>& nodes() const { return nodes_; }
+  bool is_leaf(std::uint32_t k) const { return nodes_[k].skip == k + 1; }
   std::size_t leaf_count() const { return leaf_count_; }
   /// The query groups of for_all: node indices, in particle order.
   const std::vector<std::uint32_t>& groups() const { return groups_; }
-  const BuildTimings& timings() const { return timings_; }
+  /// Largest h of all particles, rounded up (0 for an empty tree).
+  float root_hmax() const { return nodes_.empty() ? 0.f : nodes_[0].hmax; }
   const Box<D, S>& box() const { return box_; }
+  /// Box length per axis, hi - lo.
+  const Vec<D, S>& length() const { return L_; }
+  bool periodic() const { return periodic_; }
+  /// Coordinate d of every particle, and h, in the order of the build.
+  const std::vector<S>& coordinates(int d) const { return x_[static_cast<std::size_t>(d)]; }
+  const std::vector<S>& smoothing_lengths() const { return h_; }
+  /// Chunk c holds particles [8 c, 8 c + 8) (detail::chunk_size): its bounding box (float,
+  /// rounded outwards) along axis d and its largest h (rounded up).
+  const std::vector<float>& chunk_lo(int d) const { return chunk_lo_[static_cast<std::size_t>(d)]; }
+  const std::vector<float>& chunk_hi(int d) const { return chunk_hi_[static_cast<std::size_t>(d)]; }
+  const std::vector<float>& chunk_hmax() const { return chunk_hmax_; }
+  /// Round-off allowance for pruning with reach up to rmax: pair decisions are made on r^2 in S;
+  /// the float boxes only have to be conservative against errors of a few ulps of the
+  /// coordinates, the images and the radius, so a criterion accepts a node within reach + tol.
+  S tolerance(S rmax) const { return S(32) * std::numeric_limits<S>::epsilon() * (coord_scale_ + S(2) * rmax); }
+  const BuildTimings& timings() const { return timings_; }
 
   /// Bytes of the tree proper: nodes, group list, chunk boxes and the permutation of the last build.
   std::size_t bytes_of_tree() const {
@@ -212,8 +190,8 @@ class Octree {
     for (int d = 0; d < D; ++d) b += (chunk_lo_[d].capacity() + chunk_hi_[d].capacity()) * sizeof(float);
     return b;
   }
-  /// Everything the object holds: the tree and its sorted copies of x and h (the candidate loops
-  /// read these); the key buffers of a build are released at its end.
+  /// Everything the object holds: the tree and its copies of x and h (the candidate loops read
+  /// these); the key buffers of a build are released at its end.
   std::size_t bytes_total() const {
     std::size_t b = bytes_of_tree() + h_.capacity() * sizeof(S) +
                     (keys_.capacity() + tmp_.capacity()) * sizeof(KeyIndex);
@@ -221,181 +199,50 @@ class Octree {
     return b;
   }
 
+  // ---- neighbour queries (tree/neighbour_search.hpp) ----------------------------------------------
+
   /// f(j, r_ij, r^2) for every j and periodic image with |r_ij| < radius (i included).
   template <class F>
   void for_each_neighbour(Index i, S radius, F&& f) const {
-    check_index(i, "for_each_neighbour");
-    check_reach(radius, "for_each_neighbour", "radius");
-    const auto same = [radius](auto) { return radius; };
-    visit_one(i, radius, same, same, f);
+    neighbour_search::for_each_neighbour(*this, i, radius, f);
   }
   /// f(j, r_ij, r^2) for every j and periodic image with |r_ij| < support max(h_i, h_j).
   template <class F>
   void for_each_neighbour_symmetric(Index i, S support, F&& f) const {
-    check_index(i, "for_each_neighbour_symmetric");
-    check_support(support, "for_each_neighbour_symmetric");
-    check_reach(support * S(root_hmax()), "for_each_neighbour_symmetric", "support * max h");
-    const S ri = support * h_[i];
-    visit_one(
-        i, std::max(ri, support * S(root_hmax())),
-        [ri, support](const Node& nd) { return std::max(ri, support * S(nd.hmax)); },
-        [this, support, hi = h_[i]](std::uint32_t j) { return support * std::max(hi, h_[j]); }, f);
+    neighbour_search::for_each_neighbour_symmetric(*this, i, support, f);
   }
-
   /// f(i, j, r_ij, r^2) for every particle i and its neighbours under query q, in parallel
   /// (OpenMP) over query groups. All calls for one i come from one thread, in an order fixed by
   /// the tree alone, so per-particle sums in f do not depend on the thread count. f runs inside
   /// an OpenMP region and must not throw.
   template <class F>
   void for_all(S support, Query q, F&& f) const {
-    struct None {};
-    grouped_walk("for_all", support, q, [] { return None{}; }, [&f](None&, const NeighbourSpan<D, S>& s) {
-      for (std::size_t k = 0; k < s.count; ++k) f(s.i, Index(s.j[k]), s.r_ij(k), s.r2[k]);
-    });
+    neighbour_search::for_all(*this, support, q, f);
   }
-
   /// The walk of for_all with per-thread state and a close per particle: ctx = make() once per
   /// thread, then for every particle i, on one thread, f(ctx, i, j, r_ij, r^2) for each of its
-  /// neighbours in for_all's order followed by done(ctx, i). A loop that sums over i's
-  /// neighbours keeps its sums in ctx and stores them in done, instead of updating arrays per
-  /// pair. f and done run inside an OpenMP region and must not throw.
+  /// neighbours in for_all's order followed by done(ctx, i). f and done run inside an OpenMP
+  /// region and must not throw.
   template <class Make, class F, class Done>
   void for_all_particles(S support, Query q, Make&& make, F&& f, Done&& done) const {
-    grouped_walk("for_all_particles", support, q, make, [&](auto& ctx, const NeighbourSpan<D, S>& s) {
-      for (std::size_t k = 0; k < s.count; ++k) f(ctx, s.i, Index(s.j[k]), s.r_ij(k), s.r2[k]);
-      done(ctx, s.i);
-    });
+    neighbour_search::for_all_particles(*this, support, q, make, f, done);
   }
-
   /// The walk of for_all with per-thread state, all of a particle's neighbours at once:
   /// ctx = make() once per thread, then for every particle i, on one thread, f(ctx, span) with
   /// its neighbours in for_all's order (tree/neighbour_query.hpp). f runs inside an OpenMP
   /// region and must not throw.
   template <class Make, class F>
   void for_all_spans(S support, Query q, Make&& make, F&& f) const {
-    grouped_walk("for_all_spans", support, q, make, f);
+    neighbour_search::for_all_spans(*this, support, q, make, f);
   }
-
-  /// Compact neighbour lists for query q, in tree order of i and the order for_all visits;
+  /// Compact neighbour lists for query q, in the order of i and the order for_all visits;
   /// r_ij is stored too when with_rij (D more scalars per pair).
   NeighbourLists<D, S> neighbour_lists(S support, Query q, bool with_rij = false) const {
-    check_support(support, "neighbour_lists");
-    check_reach(support * S(root_hmax()), "neighbour_lists", "support * max h");
-    NeighbourLists<D, S> out;
-    out.offsets.assign(n_ + 1, 0);
-    constexpr std::size_t per_item = 16;  // groups per work item: fixed, so the fill is deterministic
-    const std::size_t nl = groups_.size(), nch = (nl + per_item - 1) / per_item;
-    struct Part {
-      std::vector<Index> j;
-      std::vector<S> r2, rij;
-    };
-    std::vector<Part> parts(nch);
-    dispatch(q, [&](auto sym, auto periodic) {
-#pragma omp parallel
-      {
-        Scratch sc;
-#pragma omp for schedule(dynamic, 1)
-        for (long long c = 0; c < static_cast<long long>(nch); ++c) {
-          Part& part = parts[static_cast<std::size_t>(c)];
-          const std::size_t l1 = std::min(nl, (static_cast<std::size_t>(c) + 1) * per_item);
-          for (std::size_t l = static_cast<std::size_t>(c) * per_item; l < l1; ++l)
-            visit_group<decltype(sym)::value, decltype(periodic)::value>(
-                groups_[l], support, sc, [&](const NeighbourSpan<D, S>& s) {
-                  for (std::size_t k = 0; k < s.count; ++k) {
-                    part.j.push_back(s.j[k]);
-                    part.r2.push_back(s.r2[k]);
-                    if (with_rij)
-                      for (int d = 0; d < D; ++d) part.rij.push_back(s.rij[d][k]);
-                  }
-                  out.offsets[s.i + 1] += s.count;
-                });
-        }
-      }
-    });
-    for (std::size_t i = 0; i < n_; ++i) out.offsets[i + 1] += out.offsets[i];
-    const std::size_t m = out.offsets[n_];
-    out.neighbours.resize(m);
-    out.r2.resize(m);
-    if (with_rij) out.rij.resize(D, static_cast<Eigen::Index>(m));
-#pragma omp parallel for schedule(dynamic, 1)
-    for (long long c = 0; c < static_cast<long long>(nch); ++c) {
-      const Part& part = parts[static_cast<std::size_t>(c)];
-      const std::size_t at = out.offsets[nodes_[groups_[static_cast<std::size_t>(c) * per_item]].first];
-      std::copy(part.j.begin(), part.j.end(), out.neighbours.begin() + static_cast<std::ptrdiff_t>(at));
-      std::copy(part.r2.begin(), part.r2.end(), out.r2.begin() + static_cast<std::ptrdiff_t>(at));
-      if (with_rij) std::copy(part.rij.begin(), part.rij.end(), out.rij.data() + D * at);
-    }
-    return out;
+    return neighbour_search::neighbour_lists(*this, support, q, with_rij);
   }
 
  private:
-  // Per-thread buffers of the grouped walk: the candidate chunks of one group (structure of
-  // arrays, see tree/candidate_filter.hpp) and the hits of one particle (j, r_ij, r^2).
-  struct Scratch {
-    std::array<std::vector<S>, D> lo, hi, shift, rij;
-    std::vector<S> reach, r2;
-    std::vector<std::uint32_t> chunk, kept, j;
-    void clear() {
-      for (int d = 0; d < D; ++d) {
-        lo[d].clear();
-        hi[d].clear();
-        shift[d].clear();
-      }
-      reach.clear();
-      chunk.clear();
-    }
-    detail::ChunkList<D, S> list() {
-      const std::size_t m = chunk.size();
-      if (kept.size() < m + 16) kept.resize(2 * m + 16);
-      if (j.size() < detail::chunk_size * m + 16) {
-        j.resize(2 * detail::chunk_size * m + 16);
-        r2.resize(j.size());
-        for (int d = 0; d < D; ++d) rij[d].resize(j.size());
-      }
-      detail::ChunkList<D, S> c;
-      for (int d = 0; d < D; ++d) {
-        c.lo[d] = lo[d].data();
-        c.hi[d] = hi[d].data();
-        c.shift[d] = shift[d].data();
-      }
-      c.reach = reach.data();
-      c.chunk = chunk.data();
-      c.count = m;
-      return c;
-    }
-    detail::Hits<D, S> hits() {
-      detail::Hits<D, S> h;
-      h.j = j.data();
-      for (int d = 0; d < D; ++d) h.rij[d] = rij[d].data();
-      h.r2 = r2.data();
-      return h;
-    }
-    NeighbourSpan<D, S> span(Index i, std::size_t count) const {
-      NeighbourSpan<D, S> s;
-      s.i = i;
-      s.count = count;
-      s.j = j.data();
-      for (int d = 0; d < D; ++d) s.rij[d] = rij[d].data();
-      s.r2 = r2.data();
-      return s;
-    }
-  };
-
-  bool is_leaf(std::uint32_t k) const { return nodes_[k].skip == k + 1; }
-  float root_hmax() const { return nodes_.empty() ? 0.f : nodes_[0].hmax; }
-
-  // Query groups: the largest nodes of at most group_ particles, else leaves.
-  void make_groups() {
-    groups_.clear();
-    for (std::uint32_t k = 0; k < nodes_.size();) {
-      if (is_leaf(k) || nodes_[k].count <= group_) {
-        groups_.push_back(k);
-        k = nodes_[k].skip;
-      } else {
-        ++k;
-      }
-    }
-  }
+  static constexpr const char* who_build = "Octree::build";
 
   // The empty tree (also what a failed build leaves).
   void clear() {
@@ -412,13 +259,37 @@ class Octree {
     chunk_hmax_.clear();
   }
 
+  // The tree over x and h (checked, in curve order) from keys_, which holds their sorted keys.
+  void index_sorted(const VecArray<D, S>& x, const std::vector<S>& h, const Box<D, S>& box) {
+    set_box(box);
+    const std::size_t n = h.size();
+    n_ = n;
+    for (int d = 0; d < D; ++d) x_[d].resize(n);
+    h_.resize(n);
+#pragma omp parallel for schedule(static)
+    for (long long k = 0; k < static_cast<long long>(n); ++k) {
+      for (int d = 0; d < D; ++d) x_[d][static_cast<std::size_t>(k)] = x(d, static_cast<Eigen::Index>(k));
+      h_[static_cast<std::size_t>(k)] = h[static_cast<std::size_t>(k)];
+    }
+    nodes_.clear();
+    nodes_.reserve(4 * n / bucket_ + 16);
+    groups_.clear();
+    if (n > 0) build_node(0, static_cast<std::uint32_t>(n));
+    build_chunks();
+    leaf_count_ = 0;
+    for (std::uint32_t k = 0; k < nodes_.size(); ++k) leaf_count_ += is_leaf(k);
+    make_groups();
+    // The keys are needed by the build alone: give their memory back (2 x 16 bytes a particle)
+    // rather than keep it for the next build, so that it is not held during the walks.
+    release(keys_);
+    release(tmp_);
+  }
+
+  // The box was checked (detail::check_curve_box).
   void set_box(const Box<D, S>& box) {
     coord_scale_ = 0;
     for (int d = 0; d < D; ++d) {
       const S L = box.hi[d] - box.lo[d];
-      if (!std::isfinite(box.lo[d]) || !std::isfinite(box.hi[d]) || !(L > 0) || !std::isfinite(L))
-        throw InputError(message("Octree::build: box axis ", d, " is [", box.lo[d], ", ", box.hi[d],
-                                 "] (needs finite lo < hi)"));
       L_[d] = L;
       coord_scale_ = std::max({coord_scale_, std::abs(box.lo[d]), std::abs(box.hi[d]), L});
     }
@@ -426,43 +297,17 @@ class Octree {
     periodic_ = box.any_periodic();
   }
 
-  template <class P>
-  static auto id_of(const P& particles, std::size_t i) {
-    if constexpr (requires { particles.id[i]; }) return message(" (id ", particles.id[i], ")");
-    else return std::string();
-  }
-  template <class P>
-  InputError bad_particle(const P& particles, std::size_t i) const {
-    for (int d = 0; d < D; ++d) {
-      const S xd = particles.x(d, static_cast<Eigen::Index>(i));
-      if (std::isnan(xd))
-        return InputError(message("Octree::build: particle ", i, id_of(particles, i), " has coordinate x[", d,
-                                  "] = NaN"));
-      if (!(xd >= box_.lo[d] && xd <= box_.hi[d]))
-        return InputError(message("Octree::build: particle ", i, id_of(particles, i), " has coordinate x[", d,
-                                  "] = ", xd, ", outside the box [", box_.lo[d], ", ", box_.hi[d], "]"));
+  // Query groups: the largest nodes of at most group_ particles, else leaves.
+  void make_groups() {
+    groups_.clear();
+    for (std::uint32_t k = 0; k < nodes_.size();) {
+      if (is_leaf(k) || nodes_[k].count <= group_) {
+        groups_.push_back(k);
+        k = nodes_[k].skip;
+      } else {
+        ++k;
+      }
     }
-    return InputError(message("Octree::build: particle ", i, id_of(particles, i), " has h = ", particles.h[i],
-                              " (must be finite and non-negative)"));
-  }
-  // A search radius must be a number >= 0; along periodic axes it must also be finite and at most
-  // max_images box lengths: every image within it is visited, as the brute force does, and there
-  // are (2 r / L)^D of them per particle.
-  static constexpr S max_images = 8;
-  void check_reach(S r, const char* what, const char* name) const {
-    if (!(r >= 0))
-      throw InputError(message("Octree::", what, ": ", name, " = ", r, " (must be a number >= 0)"));
-    for (int d = 0; d < D; ++d)
-      if (box_.periodic[d] && !(r <= max_images * L_[d]))
-        throw InputError(message("Octree::", what, ": ", name, " = ", r, " is more than ", max_images,
-                                 " periodic box lengths along axis ", d, " (L = ", L_[d], ")"));
-  }
-  static void check_support(S support, const char* what) {
-    if (!(support >= 0) || !std::isfinite(support))
-      throw InputError(message("Octree::", what, ": support = ", support, " (must be finite and >= 0)"));
-  }
-  void check_index(Index i, const char* what) const {
-    if (i >= n_) throw InputError(message("Octree::", what, ": particle ", i, " out of range (", n_, " particles)"));
   }
 
   // Float bounds that contain the S value (float(v) rounds to nearest; step outwards if needed).
@@ -539,169 +384,7 @@ class Octree {
     return self;
   }
 
-  // Round-off allowance for pruning with reach up to rmax: the decision is made on r^2 in S; the
-  // boxes only have to be conservative against errors of a few ulps of the coordinates, the
-  // images and the radius.
-  S tolerance(S rmax) const { return S(32) * std::numeric_limits<S>::epsilon() * (coord_scale_ + S(2) * rmax); }
-
-  // Squared distance between the query box [qlo, qhi] and the image of node nd moved by -s.
-  static S box_gap2(const Node& nd, const Vec<D, S>& s, const Vec<D, S>& qlo, const Vec<D, S>& qhi) {
-    S g2 = 0;
-    for (int d = 0; d < D; ++d) {
-      const S g = std::max({(S(nd.lo[d]) - s[d]) - qhi[d], qlo[d] - (S(nd.hi[d]) - s[d]), S(0)});
-      g2 += g * g;
-    }
-    return g2;
-  }
-  static void box_of(const Node& nd, Vec<D, S>& lo, Vec<D, S>& hi) {
-    for (int d = 0; d < D; ++d) {
-      lo[d] = S(nd.lo[d]);
-      hi[d] = S(nd.hi[d]);
-    }
-  }
-
-  // Call leaf(node, s) for every leaf and image shift s = k L (s_d = 0 on open axes) such that the
-  // leaf's image, its box moved by -s, lies within reach(node) of the query box [qlo, qhi]; rmax
-  // bounds reach over all nodes. Images of x_j are x_j - s, so that r_ij = (x_i - x_j) + s.
-  template <class Reach, class Leaf>
-  void walk(const Vec<D, S>& qlo, const Vec<D, S>& qhi, S rmax, Reach&& reach, Leaf&& leaf) const {
-    if (nodes_.empty() || !(rmax >= 0)) return;  // callers have checked the radius (check_reach)
-    const S tol = tolerance(rmax);
-    const Node& root = nodes_[0];
-    std::array<long long, D> kmin{}, kmax{};
-    for (int d = 0; d < D; ++d) {
-      if (!box_.periodic[d]) continue;
-      const S r = rmax + tol, L = L_[d];
-      kmin[d] = static_cast<long long>(std::ceil((S(root.lo[d]) - qhi[d] - r) / L)) - 1;
-      kmax[d] = static_cast<long long>(std::floor((S(root.hi[d]) - qlo[d] + r) / L)) + 1;
-    }
-    const auto nn = static_cast<std::uint32_t>(nodes_.size());
-    std::array<long long, D> k = kmin;
-    while (true) {
-      Vec<D, S> s;
-      for (int d = 0; d < D; ++d) s[d] = S(k[d]) * L_[d];
-      for (std::uint32_t c = 0; c < nn;) {
-        const Node& nd = nodes_[c];
-        const S r = reach(nd) + tol;
-        if (box_gap2(nd, s, qlo, qhi) <= r * r) {
-          if (nd.skip == c + 1) leaf(nd, s);
-          ++c;
-        } else {
-          c = nd.skip;
-        }
-      }
-      int d = 0;
-      for (; d < D; ++d) {
-        if (++k[d] <= kmax[d]) break;
-        k[d] = kmin[d];
-      }
-      if (d == D) break;
-    }
-  }
-
-  // One particle's neighbours: a walk with the point x_i as query box, testing leaf particles
-  // directly (no buffers, so concurrent calls are safe). Skipping chunks by their boxes here
-  // measured slower: the scalar box tests cost more than the particle tests they save.
-  template <class Reach, class Radius, class F>
-  void visit_one(Index i, S rmax, Reach&& reach, Radius&& radius_of, F& f) const {
-    Vec<D, S> xi;
-    for (int d = 0; d < D; ++d) xi[d] = x_[d][i];
-    walk(xi, xi, rmax, reach, [&](const Node& nd, const Vec<D, S>& s) {
-      for (std::uint32_t j = nd.first; j < nd.first + nd.count; ++j) {
-        Vec<D, S> rij;
-        for (int d = 0; d < D; ++d) rij[d] = (xi[d] - x_[d][j]) + s[d];
-        const S r2 = rij.squaredNorm();
-        const S rad = radius_of(j);
-        if (r2 < rad * rad) f(Index(j), std::as_const(rij), r2);
-      }
-    });
-  }
-
-  template <class G>
-  void dispatch(Query q, G&& g) const {
-    using T = std::true_type;
-    using F = std::false_type;
-    const bool sym = q == Query::symmetric;
-    if (sym && periodic_) g(T{}, T{});
-    else if (sym) g(T{}, F{});
-    else if (periodic_) g(F{}, T{});
-    else g(F{}, F{});
-  }
-
-  // for_all, for_all_particles and for_all_spans: every query group in parallel, per-thread
-  // scratch and ctx, f(ctx, span) for each particle.
-  template <class Make, class F>
-  void grouped_walk(const char* name, S support, Query q, Make&& make, F&& f) const {
-    check_support(support, name);
-    check_reach(support * S(root_hmax()), name, "support * max h");
-    dispatch(q, [&](auto sym, auto periodic) {
-      const long long nl = static_cast<long long>(groups_.size());
-#pragma omp parallel
-      {
-        Scratch sc;
-        auto ctx = make();
-        auto each = [&](const NeighbourSpan<D, S>& s) { f(ctx, s); };
-#pragma omp for schedule(dynamic, 2)
-        for (long long g = 0; g < nl; ++g)
-          visit_group<decltype(sym)::value, decltype(periodic)::value>(groups_[static_cast<std::size_t>(g)], support,
-                                                                       sc, each);
-      }
-    });
-  }
-
-  // The grouped walk. One tree walk for the group node g (reach: the largest support * h in it,
-  // or in the candidate node for the symmetric query) lists the chunks of 8 particles of every
-  // candidate leaf with their image shift; each particle of the group then culls and tests them
-  // (tree/candidate_filter.hpp), and f(span) receives its hits in candidate order.
-  template <bool Sym, bool Periodic, class F>
-  void visit_group(std::uint32_t g, S support, Scratch& sc, F&& f) const {
-    constexpr std::uint32_t cs = detail::chunk_size;
-    const Node& grp = nodes_[g];
-    Vec<D, S> qlo, qhi;
-    box_of(grp, qlo, qhi);
-    const S rg = support * S(grp.hmax);  // bounds support * h_i over the group
-    const S rmax = Sym ? std::max(rg, support * S(root_hmax())) : rg;
-    sc.clear();
-    std::uint32_t last = std::numeric_limits<std::uint32_t>::max();
-    Vec<D, S> last_s = Vec<D, S>::Zero();
-    walk(
-        qlo, qhi, rmax,
-        [rg, support](const Node& nd) { return Sym ? std::max(rg, support * S(nd.hmax)) : rg; },
-        [&](const Node& nd, const Vec<D, S>& s) {
-          // Leaves come in particle order for each image, so a chunk shared with the previous
-          // candidate leaf is the first one of this leaf.
-          std::uint32_t c0 = nd.first / cs;
-          const std::uint32_t c1 = (nd.first + nd.count - 1) / cs;
-          if (c0 == last && s == last_s) ++c0;
-          for (std::uint32_t c = c0; c <= c1; ++c) {
-            for (int d = 0; d < D; ++d) {
-              sc.lo[d].push_back(S(chunk_lo_[d][c]) - s[d]);
-              sc.hi[d].push_back(S(chunk_hi_[d][c]) - s[d]);
-              sc.shift[d].push_back(s[d]);
-            }
-            if constexpr (Sym) sc.reach.push_back(support * S(chunk_hmax_[c]));
-            sc.chunk.push_back(c);
-          }
-          last = c1;
-          last_s = s;
-        });
-    const detail::ChunkList<D, S> list = sc.list();
-    detail::Positions<D, S> pos;
-    for (int d = 0; d < D; ++d) pos.x[d] = x_[d].data();
-    pos.h = h_.data();
-    pos.n = n_;
-    const S tol = tolerance(rmax);
-    const detail::Hits<D, S> hits = sc.hits();
-    for (std::uint32_t i = grp.first; i < grp.first + grp.count; ++i) {
-      std::array<S, D> xi;
-      for (int d = 0; d < D; ++d) xi[d] = x_[d][i];
-      const std::size_t nh = detail::select_candidates<D, S, Sym, Periodic>(xi, h_[i], support, tol, list, pos,
-                                                                             sc.kept.data(), hits);
-      f(std::as_const(sc).span(Index(i), nh));
-    }
-  }
-
-  // Bounding box and largest h of every chunk of 8 particles in tree order (float, rounded
+  // Bounding box and largest h of every chunk of 8 particles in curve order (float, rounded
   // outwards / up, like the node boxes).
   void build_chunks() {
     constexpr std::size_t cs = detail::chunk_size;
@@ -745,7 +428,7 @@ class Octree {
   Vec<D, S> L_ = Vec<D, S>::Ones();
   S coord_scale_ = 1;
   bool periodic_ = false;
-  std::array<std::vector<S>, D> x_;  // positions in tree order, one array per axis
+  std::array<std::vector<S>, D> x_;  // positions in curve order, one array per axis
   std::vector<S> h_;
   std::vector<Index> perm_;
   std::vector<Node> nodes_;
