@@ -3,12 +3,14 @@
 // identical, pair by pair and image by image, for D = 1, 2, 3, on uniform, lattice, clustered
 // and duplicate-point sets, open and periodic (all or some axes), unit and elongated boxes,
 // h varying 10x, and radii larger than the box. Plus rebuild = fresh build, thread-count
-// independence of for_all, the tree's invariants, and loud failure on bad input.
+// independence of for_all, the tree's invariants, loud failure on bad input, and build(x, h, box)
+// on a store in curve order (and its refusal of one that is not).
 #include <catch2/catch.hpp>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <random>
 #include <string>
@@ -21,6 +23,7 @@
 
 #include "sph/core/particles.hpp"
 #include "sph/tree/brute_force.hpp"
+#include "sph/tree/curve_order.hpp"
 #include "sph/tree/neighbour_lists.hpp"
 #include "sph/tree/octree.hpp"
 
@@ -656,4 +659,54 @@ TEST_CASE("bad input is refused with the particle and the coordinate named", "[o
   auto periodic = unit_box<3>(true);
   tree.build(pb, periodic);
   CHECK_THROWS_WITH(tree.for_each_neighbour(0, 1e9, none), Catch::Contains("periodic box lengths along axis 0"));
+}
+
+TEST_CASE("build(x, h, box) reads a store in curve order and refuses one that is not", "[octree]") {
+  const auto box = make_box<3>(vec<3>({-1, 0, 0}), vec<3>({1, 1, 2}), {true, false, true});
+  const auto shuffled = make_set<3>(Set::blob, 2000, box, Hs::spread10, 40.0, 121);
+  // The first particle whose key is below its predecessor's, from keys computed here.
+  const sph::MortonMap<3> map(box);
+  std::size_t first_out = 0;
+  for (std::size_t k = 1; k < shuffled.size() && first_out == 0; ++k)
+    if (map.key(shuffled.x.col(Eigen::Index(k))) < map.key(shuffled.x.col(Eigen::Index(k - 1)))) first_out = k;
+  REQUIRE(first_out > 0);
+  sph::Octree<3> tree;
+  try {
+    tree.build(shuffled.x, shuffled.h, box);
+    FAIL("no exception for a store out of curve order");
+  } catch (const sph::InputError& e) {
+    const std::string what = e.what();
+    INFO(what);
+    CHECK(what.find("Octree::build: particle " + std::to_string(first_out) + " is out of curve order") !=
+          std::string::npos);
+    CHECK(what.find("order_along_curve") != std::string::npos);
+  }
+  CHECK(tree.size() == 0);
+  // Bad positions are named by index (x and h carry no ids).
+  {
+    auto p = shuffled;
+    p.x(1, 17) = std::numeric_limits<double>::quiet_NaN();
+    CHECK_THROWS_WITH(tree.build(p.x, p.h, box), Catch::Contains("Octree::build: particle 17 has coordinate x[1] = NaN"));
+  }
+  // order_along_curve, then build(x, h, box): the tree of build(particles, box), nothing moved.
+  Store<3> sorted = shuffled, conv = shuffled;
+  const std::vector<Index> perm = sph::order_along_curve(sorted, box);
+  const Store<3> before = sorted;
+  tree.build(sorted.x, sorted.h, box);
+  CHECK(sorted.id == before.id);
+  CHECK(tree.permutation().empty());
+  sph::Octree<3> reference;
+  reference.build(conv, box);
+  REQUIRE(reference.permutation() == perm);
+  REQUIRE(tree.nodes().size() == reference.nodes().size());
+  for (std::size_t c = 0; c < tree.nodes().size(); ++c) {
+    const auto &a = tree.nodes()[c], &b = reference.nodes()[c];
+    REQUIRE(std::tie(a.lo, a.hi, a.hmax, a.first, a.count, a.skip) == std::tie(b.lo, b.hi, b.hmax, b.first, b.count, b.skip));
+  }
+  compare_with_brute_force<3>(sorted, box);  // and its queries are the oracle's
+  const auto lists = tree.neighbour_lists(support, Query::symmetric, true);
+  const auto ref = reference.neighbour_lists(support, Query::symmetric, true);
+  CHECK(lists.offsets == ref.offsets);
+  CHECK(lists.neighbours == ref.neighbours);
+  CHECK(lists.r2 == ref.r2);
 }

@@ -1,14 +1,18 @@
 // ctest-labels: unit
-// Morton keys against a bit-by-bit interleave written out here, and the radix sort against
-// std::stable_sort.
+// Morton keys against a bit-by-bit interleave written out here, the radix sort against
+// std::stable_sort, and order_along_curve (tree/curve_order.hpp) against keys recomputed here.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <random>
+#include <string>
 #include <vector>
 
+#include "sph/core/particles.hpp"
+#include "sph/tree/curve_order.hpp"
 #include "sph/tree/sfc.hpp"
 
 namespace {
@@ -99,5 +103,115 @@ TEST_CASE("radix sort handles keys that agree in most digits", "[sfc]") {
   for (std::size_t i = 0; i < a.size(); ++i) {
     REQUIRE(a[i].key == expect[i].key);
     REQUIRE(a[i].index == expect[i].index);
+  }
+}
+
+namespace {
+
+using Store3 = sph::Particles<3, double, sph::Fields{.energy = false}>;
+
+// n particles in the box [-1, 1] x [0, 2] x [0, 0.5], a fifth of them on a few shared points
+// (equal keys, to exercise stability), in random order.
+Store3 random_store(std::size_t n, const sph::Box<3>& box, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0, 1);
+  Store3 p;
+  const sph::Vec<3> L = box.length();
+  for (std::size_t i = 0; i < n; ++i) {
+    sph::Vec<3> x;
+    for (int d = 0; d < 3; ++d) x[d] = i % 5 == 0 ? box.lo[d] + L[d] * double(i % 3) / 2 : box.lo[d] + L[d] * u(rng);
+    p.append(x, sph::Vec<3>(u(rng), 0, 0), 1.0 + u(rng), 0.1 * (1 + u(rng)));
+  }
+  return p;
+}
+
+sph::Box<3> test_box() {
+  sph::Box<3> box;
+  box.lo << -1, 0, 0;
+  box.hi << 1, 2, 0.5;
+  box.periodic = {true, false, true};
+  return box;
+}
+
+}  // namespace
+
+TEST_CASE("order_along_curve: a permutation to non-decreasing keys, stable, the same particles", "[sfc]") {
+  const sph::Box<3> box = test_box();
+  const sph::MortonMap<3> map(box);
+  for (const std::size_t n : {0u, 1u, 7u, 3000u, 300000u}) {  // 300000: the parallel sort
+    const Store3 before = random_store(n, box, 11 + n);
+    Store3 p = before;
+    const std::vector<sph::Index> perm = sph::order_along_curve(p, box);
+    REQUIRE(perm.size() == n);
+    // perm is a permutation of 0 .. n-1
+    std::vector<sph::Index> sorted = perm;
+    std::sort(sorted.begin(), sorted.end());
+    for (std::size_t k = 0; k < n; ++k) REQUIRE(sorted[k] == k);
+    bool moved_whole = true, ordered = true, stable = true;
+    for (std::size_t k = 0; k < n; ++k) {
+      const auto kk = Eigen::Index(k), o = Eigen::Index(perm[k]);
+      // particle k now is particle perm[k] before, every field with it
+      moved_whole = moved_whole && p.id[k] == before.id[perm[k]] && p.x.col(kk) == before.x.col(o) &&
+                    p.v.col(kk) == before.v.col(o) && p.m[k] == before.m[perm[k]] && p.h[k] == before.h[perm[k]];
+      if (k > 0) {
+        const std::uint64_t a = map.key(p.x.col(kk - 1)), b = map.key(p.x.col(kk));
+        ordered = ordered && a <= b;
+        stable = stable && (a != b || perm[k - 1] < perm[k]);
+      }
+    }
+    REQUIRE(moved_whole);
+    REQUIRE(ordered);
+    REQUIRE(stable);
+    // Already in curve order: the identity, and the store is left as it is.
+    const Store3 again = p;
+    const auto perm2 = sph::order_along_curve(p, box);
+    for (std::size_t k = 0; k < n; ++k) REQUIRE(perm2[k] == k);
+    REQUIRE(p.id == again.id);
+    REQUIRE(p.x == again.x);
+  }
+}
+
+TEST_CASE("order_along_curve refuses bad input, naming the particle, and leaves the store untouched", "[sfc]") {
+  const sph::Box<3> box = test_box();
+  const Store3 base = random_store(200, box, 5);
+  const auto throws_with = [&](Store3 p, const sph::Box<3>& b, const std::string& text) {
+    const Store3 copy = p;
+    try {
+      sph::order_along_curve(p, b);
+    } catch (const sph::InputError& e) {
+      INFO(e.what());
+      CHECK(std::string(e.what()).find(text) != std::string::npos);
+      CHECK(p.id == copy.id);
+      CHECK(p.h == copy.h);
+      return;
+    }
+    FAIL("no exception; expected one containing '" << text << "'");
+  };
+  {
+    auto p = base;
+    p.x(1, 17) = std::numeric_limits<double>::quiet_NaN();
+    throws_with(p, box, "order_along_curve: particle 17 (id " + std::to_string(p.id[17]) + ") has coordinate x[1] = NaN");
+  }
+  {
+    auto p = base;
+    p.x(2, 42) = 1.5;
+    throws_with(p, box,
+                "particle 42 (id " + std::to_string(p.id[42]) + ") has coordinate x[2] = 1.5, outside the box [0, 0.5]");
+  }
+  {
+    auto p = base;
+    p.h[9] = -0.25;
+    p.h[150] = std::numeric_limits<double>::infinity();
+    throws_with(p, box, "particle 9 (id " + std::to_string(p.id[9]) + ") has h = -0.25");
+  }
+  {
+    auto b = box;
+    b.hi[2] = b.lo[2];
+    throws_with(base, b, "box axis 2");
+  }
+  {
+    auto p = base;
+    p.x.conservativeResize(3, 199);
+    throws_with(p, box, "199 positions but 200 smoothing lengths");
   }
 }
