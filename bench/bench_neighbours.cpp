@@ -14,7 +14,8 @@
 // more pairs, so only its pair rate compares).
 // Prints a table per (distribution, N, threads) and one JSON object per measurement and line
 // (keys: code, dist, n, threads, build_s, query_s, pairs, pairs_per_s, pairs_per_s_per_core,
-// bytes_per_particle, ...). Run it alone on the machine (flock /tmp/sph-bench.lock ...).
+// bytes_per_particle, ...; for ours also the rebuild's phases and build_two_calls_s, the rebuild
+// as order_along_curve followed by Octree::build(x, h, box)). Run it alone on the machine (flock /tmp/sph-bench.lock ...).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -36,6 +37,7 @@
 #endif
 
 #include "sph/core/particles.hpp"
+#include "sph/tree/curve_order.hpp"
 #include "sph/tree/octree.hpp"
 
 namespace {
@@ -329,6 +331,27 @@ std::vector<Row> run(const Setup& s, const std::vector<int>& thread_counts, cons
     }
     return best;
   };
+  // The same rebuild as the engine's two calls: order_along_curve, then build(x, h, box), which
+  // computes the keys once more to check the order.
+  const auto time_rebuild_two_calls = [&] {
+    Store moving = sorted;
+    sph::Octree<3> t2(bucket, group);
+    t2.build(moving, s.box);
+    std::normal_distribution<double> g(0, 1);
+    double best = 1e300;
+    for (int rep = 0; rep < 5; ++rep) {
+      for (std::size_t i = 0; i < n; ++i)
+        for (int d = 0; d < 3; ++d) {
+          double& x = moving.x(d, Eigen::Index(i));
+          x = std::clamp(x + 0.02 * moving.h[i] * g(rng), s.box.lo[d], s.box.hi[d]);
+        }
+      const double t1 = now();
+      sph::order_along_curve(moving, s.box);
+      t2.build(moving.x, moving.h, s.box);
+      best = std::min(best, now() - t1);
+    }
+    return best;
+  };
   Store shuffled = sorted;  // the same positions in random order, for nanoflann-random
   {
     std::vector<std::size_t> perm(n);
@@ -412,8 +435,10 @@ std::vector<Row> run(const Setup& s, const std::vector<int>& thread_counts, cons
     set_threads(t);
     sph::Octree<3>::BuildTimings phases;
     const double build_step = time_rebuild(phases);
-    const std::string build_phases = sph::message(", \"keys_s\": ", phases.keys_s, ", \"sort_s\": ", phases.sort_s,
-                                                  ", \"permute_s\": ", phases.permute_s, ", \"tree_s\": ", phases.tree_s);
+    const double build_two_calls = time_rebuild_two_calls();
+    const std::string build_phases =
+        sph::message(", \"keys_s\": ", phases.keys_s, ", \"sort_s\": ", phases.sort_s, ", \"permute_s\": ",
+                     phases.permute_s, ", \"tree_s\": ", phases.tree_s, ", \"build_two_calls_s\": ", build_two_calls);
     // Interleaved repetitions, so that a disturbance of the shared machine hits every code alike;
     // the minimum over repetitions is kept. Three rounds at least, then until 10 s are spent or
     // ten rounds are done; a code whose query takes over 3 s runs once.
