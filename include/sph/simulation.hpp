@@ -29,6 +29,8 @@
 #include "sph/physics/switches.hpp"
 #include "sph/physics/velocity_gradients.hpp"
 #include "sph/scene.hpp"
+#include "sph/tree/curve_order.hpp"
+#include "sph/tree/neighbour_query.hpp"
 
 namespace sph {
 
@@ -41,6 +43,7 @@ class Simulation {
   using Finder = typename Scene::Finder;
   static constexpr int D = Scene::dim;
   static constexpr Fields F = Scene::fields;
+  static_assert(NeighbourFinder<Finder, D, S>, "the scene's finder must meet tree/neighbour_query.hpp");
 
   /// Start a run: the particles need x, v, m, a positive h (any positive value: h is solved with
   /// the density when adaptive) and u > 0 for an EOS with energy. Density, h, forces and the
@@ -97,6 +100,13 @@ class Simulation {
 
   void density_pass(bool initial, S predict_dt);
 
+  /// The engine orders the store along the Morton curve (tree/curve_order.hpp: neighbours near
+  /// in memory, tree nodes contiguous); the finder then only reads positions and h.
+  void order_and_index() {
+    order_along_curve(p_, box_);
+    finder_.build(p_.x, p_.h, box_);
+  }
+
   /// The switches' per-particle coefficients, before the force pass (switches.hpp).
   void update_switches(S dt, bool initial);
 
@@ -133,7 +143,7 @@ Simulation<Scene>::Simulation(P particles, Parameters<Scene> prm, Box<D, S> box)
     std::fill(p_.divv.begin(), p_.divv.end(), S(0));
     std::fill(p_.curlv.begin(), p_.curlv.end(), S(0));
   }
-  finder_.build(p_, box_);
+  order_and_index();
   evaluate(S(0), true);
   finish();
   const auto ts = cfl_timestep(p_, vsig_, prm_.time, S(0));
@@ -210,7 +220,7 @@ typename Simulation<Scene>::S Simulation<Scene>::step_with(S dt, bool landing, d
     kick(p_, S(0.5) * dt, rates());
     drift(p_, dt, box_);
     check_drift(p_, box_, state_.step + 1, state_.time);
-    finder_.build(p_, box_);  // may reorder the store: from here on, indices are the new ones
+    order_and_index();  // reorders the store: from here on, indices are the new ones
     half_.save(p_, rates());
     kick(p_, S(0.5) * dt, rates());  // predicted v*, u*, alpha*, rho* at the end of the step
     if constexpr (F.alpha && F.velocity_gradients)
