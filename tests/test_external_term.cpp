@@ -78,10 +78,10 @@ TEST_CASE("a user's constant acceleration term changes total momentum by exactly
   double scale = 0;  // sum m |v|: the size of the round-off in the momentum sums
   for (std::size_t i = 0; i < sim.particles().size(); ++i)
     scale += sim.particles().m[i] * sim.particles().v.col(Eigen::Index(i)).norm();
-  sim.advance_to(0.05);
+  sim.advance_to(0.2);
   const auto P1 = momentum_and_mass(sim);
   const double t = sim.state().time, M = P0[3];
-  REQUIRE(t == 0.05);
+  REQUIRE(t == 0.2);
   REQUIRE(sim.state().step > 5);
   const auto& g = std::get<ConstantAcceleration>(prm.terms).g;
   for (int d = 0; d < 3; ++d) {
