@@ -47,17 +47,17 @@
 #include <omp.h>
 #endif
 
+#include "problems/sedov.hpp"
+#include "problems/shock_tube.hpp"
+#include "problems/sod_charted_methods.hpp"
+#include "sph/ics/lattice.hpp"
+#include "sph/kernels/gaussian.hpp"
+#include "sph/kernels/wendland.hpp"
 #include "sph/reference/analytic/l1.hpp"
 #include "sph/reference/analytic/riemann.hpp"
-#include "problems/sod_charted_methods.hpp"
 #include "sph/reference/grid/godunov.hpp"
 #include "sph/reference/grid/lax_wendroff.hpp"
 #include "sph/reference/grid/operator_split.hpp"
-#include "sph/kernels/gaussian.hpp"
-#include "sph/kernels/wendland.hpp"
-#include "sph/ics/lattice.hpp"
-#include "problems/sedov.hpp"
-#include "problems/shock_tube.hpp"
 
 namespace {
 
@@ -94,13 +94,13 @@ const ExactRiemann& sod_exact() {
 template <class Scheme, class... Args>
 Result run_grid(std::size_t n, Args... args) {
   using namespace sph::grid;
-  const State s = riemann_state(sph::scenes::sod_left, sph::scenes::sod_right, 0, Grid{-0.5, 0.5, n},
-                                sph::scenes::sod_gamma);
+  const State s =
+      riemann_state(sph::scenes::sod_left, sph::scenes::sod_right, 0, Grid{-0.5, 0.5, n}, sph::scenes::sod_gamma);
   Scheme scheme(s, Boundaries{}, StepControl{}, args...);
   scheme.advance_to(t_end);
   const State& f = scheme.state();
-  return {sph::analytic::riemann_l1(f.centres(), f.density(), f.velocity(), f.pressure(), sod_exact(), t_end,
-                                    0, window_lo, window_hi),
+  return {sph::analytic::riemann_l1(f.centres(), f.density(), f.velocity(), f.pressure(), sod_exact(), t_end, 0,
+                                    window_lo, window_hi),
           static_cast<long long>(scheme.steps())};
 }
 
@@ -109,8 +109,8 @@ template <class Sc>
 Result run_sph(std::size_t n, double eta, sph::Physics physics, double alpha_u = 0) {
   using Defaults = sph::scenes::ShockTubeDefaults;
   const double g = sph::scenes::sod_gamma;
-  auto tube = sph::scenes::shock_tube_1d<Sc>(sph::scenes::sod_left, sph::scenes::sod_right, n,
-                                             sph::IdealGas<double>{g}, eta);
+  auto tube =
+      sph::scenes::shock_tube_1d<Sc>(sph::scenes::sod_left, sph::scenes::sod_right, n, sph::IdealGas<double>{g}, eta);
   const auto dp = Defaults::parameters(g);
   sph::Parameters<Sc> prm;
   prm.physics = physics;
@@ -137,7 +137,8 @@ template <template <int, class> class K>
 using Tube = sph::programs::ProgramScene<1, K>;
 
 // eta per kernel (header comment), as sod_shock_tube runs the charted methods.
-constexpr double eta_m4 = sph::analytic::charted_eta("sph-cubic"), eta_gauss = sph::analytic::charted_eta("sph-gaussian"),
+constexpr double eta_m4 = sph::analytic::charted_eta("sph-cubic"),
+                 eta_gauss = sph::analytic::charted_eta("sph-gaussian"),
                  eta_c2 = sph::analytic::charted_eta("sph-wendland-c2"),
                  eta_c4 = sph::analytic::charted_eta("sph-wendland-c4");
 static_assert(eta_m4 == sph::scenes::ShockTubeDefaults::eta && eta_gauss > 0 && eta_c2 > 0 && eta_c4 > 0);
@@ -211,7 +212,8 @@ std::vector<Method> all_methods(bool quick) {
   m.push_back({"grid", "lax-wendroff", grid_n, [](std::size_t n) { return run_grid<LaxWendroff>(n); }});
   m.push_back({"grid", "operator-split", grid_n, [](std::size_t n) { return run_grid<OperatorSplit>(n); }});
   m.push_back({"grid", "godunov", grid_n, [](std::size_t n) { return run_grid<Godunov>(n); }});
-  m.push_back({"sph", "sph-cubic", sph_n, [](std::size_t n) { return run_sph<sph::scenes::ShockTubeDefaults::Scene>(n, eta_m4, with_switch); }});
+  m.push_back({"sph", "sph-cubic", sph_n,
+               [](std::size_t n) { return run_sph<sph::scenes::ShockTubeDefaults::Scene>(n, eta_m4, with_switch); }});
   if (quick) return m;
   m.push_back({"sph", "sph-gaussian", sph_n,
                [](std::size_t n) { return run_sph<Tube<sph::Gaussian>>(n, eta_gauss, with_switch); }});
@@ -263,7 +265,8 @@ int main(int argc, char** argv) {
   int repeats = 3;
   app.add_option("--out", out, "output directory (created if missing)")->capture_default_str();
   app.add_flag("--quick", quick, "3 resolutions of one method per family (CI)");
-  app.add_option("--repeats", repeats, "runs per point; the median wall time is reported (>= 1)")->capture_default_str();
+  app.add_option("--repeats", repeats, "runs per point; the median wall time is reported (>= 1)")
+      ->capture_default_str();
   app.add_option("--only", only, "run only the methods whose name contains one of these comma-separated texts");
   app.add_flag("--no-plot", no_plot, "do not call the plotting script");
   app.add_flag("--sedov", sedov, "also run the 3-D Sedov blast with the SPH variants (slow)");
@@ -307,8 +310,8 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "accuracy_vs_speed: %s at n = %zu failed: %s\n", m.name.c_str(), n, e.what());
         continue;
       }
-      csv << m.family << ',' << m.name << ',' << n << ',' << wall << ',' << r.e.rho << ',' << r.e.v << ','
-          << r.e.p << ',' << r.steps << ',' << repeats << '\n';
+      csv << m.family << ',' << m.name << ',' << n << ',' << wall << ',' << r.e.rho << ',' << r.e.v << ',' << r.e.p
+          << ',' << r.steps << ',' << repeats << '\n';
       csv.flush();
       std::printf("%-24s n = %5zu  %9.4f s  L1 rho %.3e  v %.3e  p %.3e  (%lld steps)\n", m.name.c_str(), n, wall,
                   r.e.rho, r.e.v, r.e.p, r.steps);
@@ -317,8 +320,8 @@ int main(int argc, char** argv) {
     }
     if (ns.empty()) continue;
     const double ow = -fitted_order(ns, wt);
-    orders << m.family << ',' << m.name << ',' << ns.front() << ',' << ns.back() << ',' << fitted_order(ns, er)
-           << ',' << fitted_order(ns, ev) << ',' << fitted_order(ns, ep) << ',' << ow << '\n';
+    orders << m.family << ',' << m.name << ',' << ns.front() << ',' << ns.back() << ',' << fitted_order(ns, er) << ','
+           << fitted_order(ns, ev) << ',' << fitted_order(ns, ep) << ',' << ow << '\n';
     std::printf("%-24s order: rho %.2f  v %.2f  p %.2f   wall ~ N^%.2f\n", m.name.c_str(), fitted_order(ns, er),
                 fitted_order(ns, ev), fitted_order(ns, ep), ow);
   }
@@ -364,7 +367,8 @@ int main(int argc, char** argv) {
                 csv_path.c_str());
     return 0;
   }
-  const std::string cmd = "/usr/bin/python3 '" + plot_script + "' '" + csv_path + "' '" + out + "/accuracy_vs_speed.png'";
+  const std::string cmd =
+      "/usr/bin/python3 '" + plot_script + "' '" + csv_path + "' '" + out + "/accuracy_vs_speed.png'";
   const int rc = std::system(cmd.c_str());
   if (rc != 0) std::fprintf(stderr, "accuracy_vs_speed: plotting failed (%s returned %d)\n", cmd.c_str(), rc);
   return rc == 0 ? 0 : 1;

@@ -15,15 +15,16 @@
 // Prints a table per (distribution, N, threads) and one JSON object per measurement and line
 // (keys: code, dist, n, threads, build_s, query_s, pairs, pairs_per_s, pairs_per_s_per_core,
 // bytes_per_particle, ...; for ours also the rebuild's phases and build_two_calls_s, the rebuild
-// as order_along_curve followed by Octree::build(x, h, box)). Run it alone on the machine (flock /tmp/sph-bench.lock ...).
+// as order_along_curve followed by Octree::build(x, h, box)). Run it alone on the machine (flock /tmp/sph-bench.lock
+// ...).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <functional>
-#include <memory>
 #include <map>
+#include <memory>
 #include <numbers>
 #include <numeric>
 #include <random>
@@ -44,11 +45,9 @@ namespace {
 
 using Store = sph::Particles<3, double>;  // the fields an adiabatic hydro run stores
 using Vec3 = sph::Vec<3>;
-constexpr double support = 2.0;           // cubic spline: neighbours within 2 h
+constexpr double support = 2.0;  // cubic spline: neighbours within 2 h
 
-double now() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
+double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 // Processor time of the whole process (all threads), which excludes time other processes took.
 double cpu_now() { return double(std::clock()) / CLOCKS_PER_SEC; }
 
@@ -164,9 +163,12 @@ struct Cloud {  // nanoflann dataset adaptor over a D x N Eigen matrix
   std::size_t kdtree_get_point_count() const { return std::size_t(x.cols()); }
   double kdtree_get_pt(std::size_t i, std::size_t d) const { return x(Eigen::Index(d), Eigen::Index(i)); }
   template <class B>
-  bool kdtree_get_bbox(B&) const { return false; }
+  bool kdtree_get_bbox(B&) const {
+    return false;
+  }
 };
-using KDTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, Cloud>, Cloud, 3, std::uint32_t>;
+using KDTree =
+    nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, Cloud>, Cloud, 3, std::uint32_t>;
 
 // Result set that does the per-pair work at once instead of storing the matches.
 struct Visit {
@@ -436,9 +438,10 @@ std::vector<Row> run(const Setup& s, const std::vector<int>& thread_counts, cons
     sph::Octree<3>::BuildTimings phases;
     const double build_step = time_rebuild(phases);
     const double build_two_calls = time_rebuild_two_calls();
-    const std::string build_phases =
-        sph::message(", \"keys_s\": ", phases.keys_s, ", \"sort_s\": ", phases.sort_s, ", \"permute_s\": ",
-                     phases.permute_s, ", \"tree_s\": ", phases.tree_s, ", \"build_two_calls_s\": ", build_two_calls);
+    const std::string build_phases = sph::message(", \"keys_s\": ", phases.keys_s, ", \"sort_s\": ", phases.sort_s,
+                                                  ", \"permute_s\": ", phases.permute_s,
+                                                  ", \"tree_s\": ", phases.tree_s,
+                                                  ", \"build_two_calls_s\": ", build_two_calls);
     // Interleaved repetitions, so that a disturbance of the shared machine hits every code alike;
     // the minimum over repetitions is kept. Three rounds at least, then until 10 s are spent or
     // ten rounds are done; a code whose query takes over 3 s runs once.
@@ -511,7 +514,9 @@ int main(int argc, char** argv) {
   std::size_t bucket = sph::Octree<3>::default_bucket_size, group = sph::Octree<3>::default_group_size, leaf = 10;
   std::uint64_t seed = 1;
   app.add_option("--n", ns, "particle counts")->delimiter(',');
-  app.add_option("--dist", dists, "uniform and/or plummer")->delimiter(',')->check(CLI::IsMember({"uniform", "plummer"}));
+  app.add_option("--dist", dists, "uniform and/or plummer")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"uniform", "plummer"}));
   app.add_option("--threads", threads, "OpenMP thread counts")->delimiter(',');
   app.add_option("--neighbours", neighbours, "mean number of neighbours within 2h");
   app.add_option("--codes", codes, "which codes to run")

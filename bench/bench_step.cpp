@@ -31,8 +31,8 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <atomic>
 #include <array>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -135,7 +135,7 @@ int measure(const Config& c) {
     s.finder().for_all_spans(
         sph::CubicSpline<3, double>::support, sph::Query::gather, [&] { return next++; },
         [&](int t, const sph::NeighbourSpan<3, double>& span) {
-          per_thread[static_cast<std::size_t>(t)] += static_cast<long long>(span.count);
+      per_thread[static_cast<std::size_t>(t)] += static_cast<long long>(span.count);
         });
     long long total = 0;
     for (long long k : per_thread) total += k;
@@ -165,7 +165,7 @@ int measure(const Config& c) {
   std::vector<double> sorted = times;
   std::sort(sorted.begin(), sorted.end());
   const double median = sorted.size() % 2 ? sorted[sorted.size() / 2]
-                                           : 0.5 * (sorted[sorted.size() / 2 - 1] + sorted[sorted.size() / 2]);
+                                          : 0.5 * (sorted[sorted.size() / 2 - 1] + sorted[sorted.size() / 2]);
 
   const double mean = neighbours_of(*sim);  // of the final state
 
@@ -183,8 +183,8 @@ int measure(const Config& c) {
       "\"finder_bytes_per_particle\": %.6g, \"kernel\": \"%s\", \"physics\": \"adiabatic, grad-h, Monaghan viscosity + "
       "Cullen-Dehnen switch\"}\n",
       N, c.n, threads_used, c.steps, c.neighbours, mean, prm.h.eta, us, 1e3 * us / mean, median, sorted.front(),
-      sorted.back(), setup_s, c.keep_last_good ? 1 : 0, bytes, Store::bytes_per_particle(), double(sim->finder().bytes_total()) / double(N),
-      sph::CubicSpline<3, double>::name);
+      sorted.back(), setup_s, c.keep_last_good ? 1 : 0, bytes, Store::bytes_per_particle(),
+      double(sim->finder().bytes_total()) / double(N), sph::CubicSpline<3, double>::name);
   std::fflush(stdout);
   std::fprintf(stderr, "%10zu %8d %12.1f %12.3f %14.1f %14.0f %10.3f\n", N, threads_used, mean, us, 1e3 * us / mean,
                bytes, median);
@@ -252,8 +252,8 @@ int main(int argc, char** argv) {
         int ws = 0;
         waitpid(pid, &ws, 0);
         if (!WIFEXITED(ws) || WEXITSTATUS(ws) != 0) {
-          std::fprintf(stderr, "bench_step: the measurement n = %lld, threads = %d, neighbours = %g failed\n", c.n,
-                       t, nb);
+          std::fprintf(stderr, "bench_step: the measurement n = %lld, threads = %d, neighbours = %g failed\n", c.n, t,
+                       nb);
           status = 1;
         }
       }

@@ -76,17 +76,16 @@ std::vector<std::string> differing_fields(const P& a, const P& b) {
   std::vector<std::string> out;
   P::zip_fields(
       [&](std::string_view name, const auto& x, const auto& y) {
-        using T = std::decay_t<decltype(x)>;
-        std::size_t bytes = 0, bytes_y = 0;
-        if constexpr (std::is_same_v<T, typename P::Vectors>) {
-          bytes = static_cast<std::size_t>(x.size()) * sizeof(typename P::Scalar);
-          bytes_y = static_cast<std::size_t>(y.size()) * sizeof(typename P::Scalar);
-        } else {
-          bytes = x.size() * sizeof(typename T::value_type);
-          bytes_y = y.size() * sizeof(typename T::value_type);
-        }
-        if (bytes != bytes_y || (bytes > 0 && std::memcmp(x.data(), y.data(), bytes) != 0))
-          out.emplace_back(name);
+    using T = std::decay_t<decltype(x)>;
+    std::size_t bytes = 0, bytes_y = 0;
+    if constexpr (std::is_same_v<T, typename P::Vectors>) {
+      bytes = static_cast<std::size_t>(x.size()) * sizeof(typename P::Scalar);
+      bytes_y = static_cast<std::size_t>(y.size()) * sizeof(typename P::Scalar);
+    } else {
+      bytes = x.size() * sizeof(typename T::value_type);
+      bytes_y = y.size() * sizeof(typename T::value_type);
+    }
+    if (bytes != bytes_y || (bytes > 0 && std::memcmp(x.data(), y.data(), bytes) != 0)) out.emplace_back(name);
       },
       a, b);
   return out;

@@ -65,7 +65,9 @@ Simulation<Sc> run(const typename Sc::Particles& p, const Box<Sc::dim>& box, con
 
 TEST_CASE("total linear momentum is conserved to 1e-13 over 100 steps from a random disordered state") {
   SECTION("3-D periodic, Morris-Monaghan viscosity, conductivity, XSPH") {
-    constexpr Scheme sc{.physics = {.viscosity_switch = ViscositySwitch::morris_monaghan}, .conductivity = true, .xsph = true};
+    constexpr Scheme sc{.physics = {.viscosity_switch = ViscositySwitch::morris_monaghan},
+                        .conductivity = true,
+                        .xsph = true};
     using Sc = SchemeScene<3, CubicSpline, IdealGas, sc, BF>;
     Box<3> box;
     box.periodic = all<3>(true);
@@ -181,7 +183,8 @@ TEST_CASE("total energy is conserved to 2e-4 through a 3-D Sedov blast on a 16^3
   std::size_t hot = 0;
   for (std::size_t k = 0; k < p.size(); ++k) {
     const int a = int(k) % n, b = int(k) / n % n, c = int(k) / (n * n);
-    p.x.col(static_cast<Eigen::Index>(k)) = Eigen::Vector3d((a + 0.5) * dx - 0.5, (b + 0.5) * dx - 0.5, (c + 0.5) * dx - 0.5);
+    p.x.col(static_cast<Eigen::Index>(k)) =
+        Eigen::Vector3d((a + 0.5) * dx - 0.5, (b + 0.5) * dx - 0.5, (c + 0.5) * dx - 0.5);
     p.m[k] = m;
     p.h[k] = 1.2 * dx;
     if (p.x.col(static_cast<Eigen::Index>(k)).norm() < r_blast) ++hot;

@@ -116,7 +116,8 @@ TEST_CASE("Omega equals 1 + h/(D rho) drho/dh by a centred difference in h") {
   for (std::size_t i = 0; i < p.size(); i += 17) {
     auto rho_at = [&](double h) {
       double r = 0;
-      bf.for_each_neighbour(i, K::support * h, [&](Index j, const auto&, double r2) { r += p.m[j] * K::W(std::sqrt(r2), h); });
+      bf.for_each_neighbour(i, K::support * h,
+                            [&](Index j, const auto&, double r2) { r += p.m[j] * K::W(std::sqrt(r2), h); });
       return r;
     };
     const double h = p.h[i], dh = 1e-5 * h;
@@ -135,8 +136,8 @@ TEST_CASE("density and h from the octree loop equal the brute-force all-pairs lo
     for (std::size_t i = 0; i < p.size(); ++i) {
       // clustered: density varies by ~30 across the box
       const double r = std::pow(U(rng), 2.0);
-      p.x.col(static_cast<Eigen::Index>(i)) = Eigen::Vector3d(0.5 + 0.5 * r * (U(rng) - 0.5) * 2 * 0.99,
-                                                              U(rng) * 0.999, U(rng) * 0.999);
+      p.x.col(static_cast<Eigen::Index>(i)) =
+          Eigen::Vector3d(0.5 + 0.5 * r * (U(rng) - 0.5) * 2 * 0.99, U(rng) * 0.999, U(rng) * 0.999);
       p.m[i] = 1.0 / 2000;
       p.h[i] = 0.05;
       p.id[i] = static_cast<long long>(i);
@@ -182,14 +183,17 @@ TEST_CASE("the continuity rate sum_j m_j v_ij . grad W_ij is the time derivative
     double s = 0;
     for (const auto& e : cache)
       if (e.r2 > 0)
-        s += continuity_term<2>(e.m, Eigen::Vector2d(p.v.col(static_cast<Eigen::Index>(i)) - p.v.col(static_cast<Eigen::Index>(e.j))),
+        s += continuity_term<2>(e.m,
+                                Eigen::Vector2d(p.v.col(static_cast<Eigen::Index>(i)) -
+                                                p.v.col(static_cast<Eigen::Index>(e.j))),
                                 K::gradW(e.rij, e.r, h));
     rate[i] = s;
   });
   auto rho_at = [&](double t) {
     auto q = p;
     q.x += t * q.v;
-    for (std::size_t i = 0; i < n; ++i) q.x.col(static_cast<Eigen::Index>(i)) = box.wrap(q.x.col(static_cast<Eigen::Index>(i)));
+    for (std::size_t i = 0; i < n; ++i)
+      q.x.col(static_cast<Eigen::Index>(i)) = box.wrap(q.x.col(static_cast<Eigen::Index>(i)));
     BruteForce<2> b2;
     b2.build(q, box);
     density_fixed_h<K>(q, b2);

@@ -111,7 +111,8 @@ TEST_CASE("equal-mass layers: a density jump 1:4 (jump on a table cell edge)") {
 TEST_CASE("equal-mass layers (3-D): uniform density gives a regular lattice of the right count") {
   sph::Box<3, double> box;
   box.periodic = {true, true, true};
-  const auto lay = sph::ics::equal_mass_layers<3>(box, 2, [](double) { return 1.0; }, 10, 1.0);
+  const auto lay = sph::ics::equal_mass_layers<3>(
+      box, 2, [](double) { return 1.0; }, 10, 1.0);
   CHECK(lay.x.cols() == 1000);
   CHECK(lay.mass == Approx(1e-3).epsilon(1e-12));
   CHECK(lay.layer_y.size() == 10);
@@ -119,7 +120,8 @@ TEST_CASE("equal-mass layers (3-D): uniform density gives a regular lattice of t
 
 TEST_CASE("equal-mass layers: bad input names the problem") {
   const auto box = periodic_square();
-  CHECK_THROWS_WITH(sph::ics::equal_mass_layers<2>(box, 1, [](double y) { return y - 0.5; }, 16, 1.0),
+  CHECK_THROWS_WITH(sph::ics::equal_mass_layers<2>(
+                        box, 1, [](double y) { return y - 0.5; }, 16, 1.0),
                     Catch::Contains("must be positive"));
   CHECK_THROWS_WITH(sph::ics::equal_mass_layers<2>(box, 2, mcnally, 16, 1.0), Catch::Contains("axis 2"));
   CHECK_THROWS_WITH(sph::ics::equal_mass_layers<2>(box, 1, mcnally, 0, 1.0), Catch::Contains("n_ref"));

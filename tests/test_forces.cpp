@@ -132,7 +132,8 @@ TEST_CASE("density and forces from the octree loop equal the brute-force loop to
     require_same_by_id(a.particles(), b.particles(), 1e-12);
   }
   SECTION("2-D open with Morris-Monaghan switch and the asymmetric energy equation") {
-    constexpr Scheme sc{.physics = {.viscosity_switch = ViscositySwitch::morris_monaghan, .energy = EnergyForm::asymmetric}};
+    constexpr Scheme sc{
+        .physics = {.viscosity_switch = ViscositySwitch::morris_monaghan, .energy = EnergyForm::asymmetric}};
     using A = GasScene<2, WendlandC2, sc, BF>;
     using B = GasScene<2, WendlandC2, sc, Octree>;
     const auto p = disordered<A::Particles>(1200, 2);
@@ -245,7 +246,7 @@ TEST_CASE("Monaghan viscosity acts only on approaching pairs and matches its for
 }
 
 TEST_CASE("conductivity carries heat from hot to cold and vanishes at uniform pressure") {
-  const double dW = -3.0;  // dW/dr < 0
+  const double dW = -3.0;                                                // dW/dr < 0
   CHECK(price_conductivity(1.0, 1.0, 2.0, 1.0, 1.5, 1.0, 1.0, dW) < 0);  // i hotter: loses heat
   CHECK(price_conductivity(1.0, 1.0, 1.0, 2.0, 1.5, 1.0, 1.0, dW) > 0);
   CHECK(price_conductivity(1.0, 1.0, 2.0, 1.0, 1.0, 1.0, 1.0, dW) == 0);  // equal pressures

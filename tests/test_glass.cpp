@@ -93,8 +93,8 @@ TEST_CASE("glass (2-D): uniform density by an independent kernel sum, far below 
   for (Eigen::Index i = 0; i < x.cols(); ++i) REQUIRE(box.contains(x.col(i)));
   const double glass = density_scatter<2>(x, box, h);
   const double random = density_scatter<2>(sph::ics::random_points<2>(box, n, 1), box, h);
-  INFO("fixed-h density scatter: glass " << glass << ", random start " << random << ", relaxation steps "
-                                         << rep.steps << " (maker's own sigma " << rep.sigma_final << ")");
+  INFO("fixed-h density scatter: glass " << glass << ", random start " << random << ", relaxation steps " << rep.steps
+                                         << " (maker's own sigma " << rep.sigma_final << ")");
   CHECK(rep.steps > 0);
   CHECK(rep.sigma_final < 0.01 * rep.sigma_initial);
   // The floor of an irregular arrangement at eta = 1.2 is ~3e-3 (ics/glass.hpp); a random set

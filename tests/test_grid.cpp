@@ -57,28 +57,25 @@ TEST_CASE("State: primitive <-> conserved, the Euler flux, totals", "[grid]") {
   CHECK(s.density()[50] == 0.125);
 }
 
-TEST_CASE("Bad states, grids, boundaries and controls throw InputError naming the problem",
-          "[grid]") {
-  CHECK_THROWS_WITH(state_from(Grid{0, 1, 10}, 1.4,
-                               [](double x) { return Primitive{x < 0.5 ? 1.0 : -1.0, 0, 1}; }),
+TEST_CASE("Bad states, grids, boundaries and controls throw InputError naming the problem", "[grid]") {
+  CHECK_THROWS_WITH(state_from(
+                        Grid{0, 1, 10}, 1.4,
+                        [](double x) {
+    return Primitive{x < 0.5 ? 1.0 : -1.0, 0, 1};
+                        }),
                     Catch::Contains("cell 5") && Catch::Contains("rho = -1"));
-  CHECK_THROWS_AS(state_from(Grid{0, 1, 10}, 1.4, [](double) { return Primitive{1, 0, 0}; }),
-                  sph::InputError);
-  CHECK_THROWS_AS(state_from(Grid{1, 0, 10}, 1.4, [](double) { return Primitive{1, 0, 1}; }),
-                  sph::InputError);
-  CHECK_THROWS_AS(state_from(Grid{0, 1, 0}, 1.4, [](double) { return Primitive{1, 0, 1}; }),
-                  sph::InputError);
+  CHECK_THROWS_AS(state_from(Grid{0, 1, 10}, 1.4, [](double) { return Primitive{1, 0, 0}; }), sph::InputError);
+  CHECK_THROWS_AS(state_from(Grid{1, 0, 10}, 1.4, [](double) { return Primitive{1, 0, 1}; }), sph::InputError);
+  CHECK_THROWS_AS(state_from(Grid{0, 1, 0}, 1.4, [](double) { return Primitive{1, 0, 1}; }), sph::InputError);
   const State s = sound_wave(16, 1e-3);
-  CHECK_THROWS_WITH(LaxWendroff(s, {Boundary::periodic, Boundary::transmissive}),
-                    Catch::Contains("periodic"));
+  CHECK_THROWS_WITH(LaxWendroff(s, {Boundary::periodic, Boundary::transmissive}), Catch::Contains("periodic"));
   StepControl bad;
   bad.cfl = 1.0;
   CHECK_THROWS_WITH(Godunov(s, periodic, bad), Catch::Contains("cfl"));
   bad.cfl = -0.1;
   CHECK_THROWS_AS(OperatorSplit(s, periodic, bad), sph::InputError);
   CHECK_THROWS_AS(LaxWendroff(s, periodic, {}, -1.0), sph::InputError);
-  CHECK_THROWS_AS(OperatorSplit(s, periodic, {}, std::numeric_limits<double>::quiet_NaN()),
-                  sph::InputError);
+  CHECK_THROWS_AS(OperatorSplit(s, periodic, {}, std::numeric_limits<double>::quiet_NaN()), sph::InputError);
   CHECK_THROWS_AS(Godunov(sound_wave(1, 1e-3), periodic), sph::InputError);  // fewer cells than ghosts
   LaxWendroff lw(s, periodic);
   lw.advance_to(0.1);
@@ -88,8 +85,7 @@ TEST_CASE("Bad states, grids, boundaries and controls throw InputError naming th
   CHECK_THROWS_AS(riemann_flux_from_string("roe"), sph::InputError);
 }
 
-TEST_CASE("Ghost cells: transmissive copies, reflective mirrors with v negated, periodic wraps",
-          "[grid]") {
+TEST_CASE("Ghost cells: transmissive copies, reflective mirrors with v negated, periodic wraps", "[grid]") {
   auto make = [] {
     std::vector<Conserved> ext(2 + 4 + 2);
     for (Index i = 0; i < 4; ++i) ext[2 + i] = {1.0 + i, 10.0 + i, 100.0 + i};
@@ -135,8 +131,7 @@ TEST_CASE("HLLC and exact fluxes: consistency, upwinding, exact contacts", "[gri
   // The exact flux is the flux of the exact solution at x/t = 0 (Sod: inside the left fan).
   const ExactRiemann rs({1, 0, 1}, {0.125, 0, 0.1}, g);
   const auto s0 = rs.sample(0);
-  CHECK(exact_flux({1, 0, 1}, {0.125, 0, 0.1}, g).mom ==
-        Approx(s0.rho * s0.v * s0.v + s0.p).epsilon(1e-14));
+  CHECK(exact_flux({1, 0, 1}, {0.125, 0, 0.1}, g).mom == Approx(s0.rho * s0.v * s0.v + s0.p).epsilon(1e-14));
   // HLLC differs from exact inside a fan, but only a little.
   CHECK(hllc_flux({1, 0, 1}, {0.125, 0, 0.1}, g).rho ==
         Approx(exact_flux({1, 0, 1}, {0.125, 0, 0.1}, g).rho).epsilon(0.1));
@@ -162,8 +157,7 @@ TEST_CASE("CFL control: dt = C dx / max(|v| + c), advance_to lands on t exactly"
   CHECK(OperatorSplit(s, periodic).control().cfl == OperatorSplit::default_cfl);
 }
 
-TEST_CASE("Forced dt: Lax-Wendroff at Courant 1.1 grows without bound, at 0.9 stays bounded",
-          "[grid][stability]") {
+TEST_CASE("Forced dt: Lax-Wendroff at Courant 1.1 grows without bound, at 0.9 stays bounded", "[grid][stability]") {
   // Von Neumann: |G|^2 = 1 - 4 nu^2 (1 - nu^2) sin^4(k dx/2) for linear advection; > 1 for nu > 1.
   const Index n = 64;
   const State s = sound_wave(n, 1e-3);
@@ -186,8 +180,8 @@ TEST_CASE("Forced dt: Lax-Wendroff at Courant 1.1 grows without bound, at 0.9 st
       FAIL("no InstabilityError after 2000 steps at Courant 1.1");
     } catch (const sph::InstabilityError& e) {
       const std::string what = e.what();
-      CHECK_THAT(what, Catch::Contains("lax-wendroff") && Catch::Contains("step") &&
-                           Catch::Contains("cell") && Catch::Contains("deviation"));
+      CHECK_THAT(what, Catch::Contains("lax-wendroff") && Catch::Contains("step") && Catch::Contains("cell") &&
+                           Catch::Contains("deviation"));
       CHECK(lw.courant() > 1.09);
       CHECK(lw.max_growth() > 1e3);
     }
@@ -197,7 +191,11 @@ TEST_CASE("Forced dt: Lax-Wendroff at Courant 1.1 grows without bound, at 0.9 st
     c.fixed_dt = 1.1 * dx / smax;
     c.growth_limit = std::numeric_limits<double>::infinity();
     LaxWendroff lw(s, periodic, c, 0.0);
-    CHECK_THROWS_AS([&] { for (int k = 0; k < 5000; ++k) lw.step(); }(), sph::InstabilityError);
+    CHECK_THROWS_AS(
+        [&] {
+      for (int k = 0; k < 5000; ++k) lw.step();
+        }(),
+        sph::InstabilityError);
     CHECK(lw.max_growth() > 1e3);
   }
 }
@@ -215,8 +213,7 @@ TEST_CASE("Guards: a non-physical value stops the run with a diagnosis", "[grid]
       if (which == 1) OperatorSplit(s, {}, c, 0.0).advance_to(0.2);
       if (which == 2) Godunov(s, {}, c).advance_to(0.2);
     };
-    CHECK_THROWS_WITH(run(), Catch::Contains("step") && Catch::Contains("cell") &&
-                                 Catch::Contains("x = "));
+    CHECK_THROWS_WITH(run(), Catch::Contains("step") && Catch::Contains("cell") && Catch::Contains("x = "));
   }
 }
 

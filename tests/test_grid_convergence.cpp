@@ -55,7 +55,8 @@ double density_wave(double x) { return 1 + 0.2 * std::sin(2 * std::numbers::pi *
 double wave_error(Kind k, Index n) {
   const State s = state_from(Grid{0, 1, n}, 1.4, [](double x) { return Primitive{density_wave(x), 1, 1}; });
   const State f = run(k, s, periodic, 1.0);
-  return sph::analytic::l1_error(f.centres(), f.density(), [](double x) { return density_wave(x - 1); }, 0, 1);
+  return sph::analytic::l1_error(
+      f.centres(), f.density(), [](double x) { return density_wave(x - 1); }, 0, 1);
 }
 
 const ExactRiemann& sod() {
@@ -91,11 +92,10 @@ TEST_CASE("Sod: L1 errors decrease with resolution, at first order or below", "[
     for (Index n : {100, 200, 400, 800}) {
       const State f = sod_run(k, n);
       const auto x = f.centres();
-      e.push_back(sph::analytic::riemann_l1(x, f.density(), f.velocity(), f.pressure(), sod(), 0.2, 0,
-                                            -0.4, 0.4));
+      e.push_back(sph::analytic::riemann_l1(x, f.density(), f.velocity(), f.pressure(), sod(), 0.2, 0, -0.4, 0.4));
       // Around the shock only (at x = 0.3504): L1 of a smeared jump is O(dx).
-      shock.push_back(sph::analytic::l1_error(x, f.density(),
-                                              [](double y) { return sod().at(y, 0.2).rho; }, 0.3, 0.4));
+      shock.push_back(sph::analytic::l1_error(
+          x, f.density(), [](double y) { return sod().at(y, 0.2).rho; }, 0.3, 0.4));
     }
     for (std::size_t i = 1; i < e.size(); ++i) {
       CHECK(e[i].rho < e[i - 1].rho);
@@ -125,8 +125,8 @@ TEST_CASE("Godunov with the exact flux and with HLLC agree on Sod", "[grid][sod]
   const auto x = exact.state().centres();
   const auto ee = sph::analytic::riemann_l1(x, exact.state().density(), exact.state().velocity(),
                                             exact.state().pressure(), sod(), 0.2, 0, -0.4, 0.4);
-  const auto eh = sph::analytic::riemann_l1(x, hllc.state().density(), hllc.state().velocity(),
-                                            hllc.state().pressure(), sod(), 0.2, 0, -0.4, 0.4);
+  const auto eh = sph::analytic::riemann_l1(x, hllc.state().density(), hllc.state().velocity(), hllc.state().pressure(),
+                                            sod(), 0.2, 0, -0.4, 0.4);
   CHECK(ee.rho == Approx(eh.rho).epsilon(0.2));
   CHECK(ee.p == Approx(eh.p).epsilon(0.2));
 }
@@ -146,8 +146,8 @@ TEST_CASE("Artificial viscosity reduces the oscillations behind the Sod shock", 
   lw1.advance_to(0.2);
   os0.advance_to(0.2);
   os2.advance_to(0.2);
-  INFO("TV(rho): LW " << tv(lw0.state()) << " -> " << tv(lw1.state()) << ", OS " << tv(os0.state())
-                      << " -> " << tv(os2.state()));
+  INFO("TV(rho): LW " << tv(lw0.state()) << " -> " << tv(lw1.state()) << ", OS " << tv(os0.state()) << " -> "
+                      << tv(os2.state()));
   CHECK(tv(lw0.state()) > 1.3);  // bare Lax-Wendroff oscillates
   CHECK(tv(lw1.state()) < tv(lw0.state()) - 0.3);
   CHECK(tv(os2.state()) < tv(os0.state()));
@@ -210,8 +210,7 @@ TEST_CASE("Conservation on a periodic domain", "[grid][conservation]") {
   }
 }
 
-TEST_CASE("Operator split: the cell-centred energy error converges at first order",
-          "[grid][conservation]") {
+TEST_CASE("Operator split: the cell-centred energy error converges at first order", "[grid][conservation]") {
   std::vector<double> err;
   for (Index n : {100, 200, 400}) {
     const State s = state_from(Grid{0, 1, n}, 1.4, [](double x) {
@@ -226,8 +225,7 @@ TEST_CASE("Operator split: the cell-centred energy error converges at first orde
   CHECK(err[2] < 0.7 * err[1]);
 }
 
-TEST_CASE("Strong shock: pressure ratio 1e4 converges with Godunov and operator split",
-          "[grid][sod]") {
+TEST_CASE("Strong shock: pressure ratio 1e4 converges with Godunov and operator split", "[grid][sod]") {
   // Left (1, 0, 1000), right (1, 0, 0.1): the shock moves at ~ 23.5; t = 0.012. (Lax-Wendroff
   // with Lapidus viscosity runs at 200 cells but from 400 cells on its contact oscillations
   // drive the density negative and the guard stops it: the viscosity vanishes where dv = 0.)
@@ -237,13 +235,15 @@ TEST_CASE("Strong shock: pressure ratio 1e4 converges with Godunov and operator 
     std::vector<double> e;
     for (Index n : {200, 400, 800}) {
       const State f = run(k, riemann_state({1, 0, 1000}, {1, 0, 0.1}, 0, Grid{-0.5, 0.5, n}, 1.4), {}, 0.012);
-      e.push_back(sph::analytic::l1_error(f.centres(), f.density(),
-                                          [&](double x) { return rs.at(x, 0.012).rho; }, -0.4, 0.4));
+      e.push_back(sph::analytic::l1_error(
+          f.centres(), f.density(), [&](double x) { return rs.at(x, 0.012).rho; }, -0.4, 0.4));
     }
     INFO("L1(rho) " << e[0] << ", " << e[1] << ", " << e[2]);
     CHECK(e[1] < 0.8 * e[0]);
     CHECK(e[2] < 0.8 * e[1]);
   }
-  const State f = run(Kind::lax_wendroff, riemann_state({1, 0, 1000}, {1, 0, 0.1}, 0, Grid{-0.5, 0.5, 200}, 1.4), {}, 0.012);
-  CHECK(sph::analytic::l1_error(f.centres(), f.density(), [&](double x) { return rs.at(x, 0.012).rho; }, -0.4, 0.4) < 0.2);
+  const State f =
+      run(Kind::lax_wendroff, riemann_state({1, 0, 1000}, {1, 0, 0.1}, 0, Grid{-0.5, 0.5, 200}, 1.4), {}, 0.012);
+  CHECK(sph::analytic::l1_error(
+            f.centres(), f.density(), [&](double x) { return rs.at(x, 0.012).rho; }, -0.4, 0.4) < 0.2);
 }

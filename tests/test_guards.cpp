@@ -27,9 +27,12 @@ bool bit_identical(const P& a, const P& b) {
   bool same = a.size() == b.size();
   P::zip_fields(
       [&](std::string_view, const auto& fa, const auto& fb) {
-        if constexpr (requires { fa.data(); fa.size(); })
-          same = same && fa.size() == fb.size() &&
-                 std::memcmp(fa.data(), fb.data(), sizeof(*fa.data()) * static_cast<std::size_t>(fa.size())) == 0;
+    if constexpr (requires {
+                    fa.data();
+                    fa.size();
+                  })
+      same = same && fa.size() == fb.size() &&
+             std::memcmp(fa.data(), fb.data(), sizeof(*fa.data()) * static_cast<std::size_t>(fa.size())) == 0;
       },
       a, b);
   return same;
@@ -116,8 +119,8 @@ TEST_CASE("non-positive density: the continuity equation under an expansion fast
   const std::string w = run_until_failure(sim, 100);
   INFO(w);
   CHECK(w.find("step ") == 0);
-  CHECK_THAT(w, Contains("(id ") && Contains("at x = (") && Contains("density rho = -") &&
-                    Contains("continuity") && Contains("not positive"));
+  CHECK_THAT(w, Contains("(id ") && Contains("at x = (") && Contains("density rho = -") && Contains("continuity") &&
+                    Contains("not positive"));
 }
 
 TEST_CASE("NaN: a non-finite velocity is caught after the step with the particle named") {
@@ -156,11 +159,10 @@ TEST_CASE("time step below its floor: the engine says which condition and partic
   CHECK_THROWS_MATCHES(Simulation<Gas1>(uniform_gas(50, 1), prm, unit_periodic()), InstabilityError,
                        Catch::Matchers::Predicate<InstabilityError>(
                            [](const InstabilityError& e) {
-                             const std::string w = e.what();
-                             return w.find("step 0") == 0 && w.find("time step dt = ") != std::string::npos &&
-                                    w.find("below the floor dt_min = 1") != std::string::npos &&
-                                    w.find("Courant condition") != std::string::npos &&
-                                    w.find("(id 10") != std::string::npos;
+    const std::string w = e.what();
+    return w.find("step 0") == 0 && w.find("time step dt = ") != std::string::npos &&
+           w.find("below the floor dt_min = 1") != std::string::npos &&
+           w.find("Courant condition") != std::string::npos && w.find("(id 10") != std::string::npos;
                            },
                            "names the step, dt, the floor, the condition and the particle"));
 }
@@ -183,8 +185,8 @@ TEST_CASE("check_state names each offending quantity") {
   auto expect = [&](auto corrupt, const char* what) {
     auto p = base;
     corrupt(p);
-    CHECK_THROWS_WITH(check_state(p, 5, 0.5), Contains("step 5 (t = 0.5): particle 3 (id 1003) at x = (") &&
-                                                  Contains(what));
+    CHECK_THROWS_WITH(check_state(p, 5, 0.5),
+                      Contains("step 5 (t = 0.5): particle 3 (id 1003) at x = (") && Contains(what));
   };
   expect([](auto& p) { p.rho[3] = 0; }, "density rho = 0 is not positive");
   expect([](auto& p) { p.h[3] = -1e-3; }, "smoothing length h = -0.001 is not positive");

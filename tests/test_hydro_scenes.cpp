@@ -10,13 +10,13 @@
 #include <numbers>
 #include <vector>
 
-#include "sph/reference/analytic/sedov.hpp"
-#include "sph/ics/lattice.hpp"
-#include "sph/physics/eos.hpp"
-#include "sph/scene.hpp"
 #include "problems/gresho.hpp"
 #include "problems/kelvin_helmholtz.hpp"
 #include "problems/sedov.hpp"
+#include "sph/ics/lattice.hpp"
+#include "sph/physics/eos.hpp"
+#include "sph/reference/analytic/sedov.hpp"
+#include "sph/scene.hpp"
 
 namespace {
 using Sedov3 = sph::Scene<3, double, sph::CubicSpline, sph::IdealGas>;

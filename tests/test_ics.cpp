@@ -13,8 +13,8 @@ namespace {
 
 // Per point: the nearest-neighbour distance and the number of neighbours within 1.01 of it.
 template <int D>
-void coordination(const sph::VecArray<D>& x, const sph::Box<D>& box, double& dmin_all, double& dmax_all,
-                  int& cmin, int& cmax) {
+void coordination(const sph::VecArray<D>& x, const sph::Box<D>& box, double& dmin_all, double& dmax_all, int& cmin,
+                  int& cmax) {
   dmin_all = 1e300, dmax_all = 0, cmin = 1 << 30, cmax = 0;
   const auto n = x.cols();
   for (Eigen::Index i = 0; i < n; ++i) {

@@ -8,8 +8,8 @@
 #include <cstring>
 #include <vector>
 
-#include "sph/kernels.hpp"
 #include "problems/shock_tube.hpp"
+#include "sph/kernels.hpp"
 #include "sph/simulation.hpp"
 #include "sph/tree/brute_force.hpp"
 
@@ -29,9 +29,12 @@ bool bit_identical(const P& a, const P& b) {
   bool same = a.size() == b.size();
   P::zip_fields(
       [&](std::string_view, const auto& fa, const auto& fb) {
-        if constexpr (requires { fa.data(); fa.size(); })
-          same = same && fa.size() == fb.size() &&
-                 std::memcmp(fa.data(), fb.data(), sizeof(*fa.data()) * static_cast<std::size_t>(fa.size())) == 0;
+    if constexpr (requires {
+                    fa.data();
+                    fa.size();
+                  })
+      same = same && fa.size() == fb.size() &&
+             std::memcmp(fa.data(), fb.data(), sizeof(*fa.data()) * static_cast<std::size_t>(fa.size())) == 0;
       },
       a, b);
   return same;
@@ -149,7 +152,8 @@ TEST_CASE("leapfrog KDK converges at second order in dt") {
   const auto ref = run(dt / 16), p1 = run(dt), p2 = run(dt / 2), p3 = run(dt / 4);
   auto err = [&](const Wave::Particles& p) {
     double e = 0;
-    for (std::size_t i = 0; i < p.size(); ++i) e = std::max(e, std::abs(p.x(0, static_cast<Eigen::Index>(i)) - ref.x(0, static_cast<Eigen::Index>(i))));
+    for (std::size_t i = 0; i < p.size(); ++i)
+      e = std::max(e, std::abs(p.x(0, static_cast<Eigen::Index>(i)) - ref.x(0, static_cast<Eigen::Index>(i))));
     return e;
   };
   const double e1 = err(p1), e2 = err(p2), e3 = err(p3);
@@ -173,7 +177,8 @@ TEST_CASE("a linear sound wave travels at the speed of sound") {
     const double x = p.x(0, static_cast<Eigen::Index>(i));
     err = std::max(err, std::abs(p.v(0, static_cast<Eigen::Index>(i)) - amp * std::sin(2 * M_PI * x)));
     // a wave at 0.99 c would be 0.01 behind: the test can tell the difference
-    err_shifted = std::max(err_shifted, std::abs(p.v(0, static_cast<Eigen::Index>(i)) - amp * std::sin(2 * M_PI * (x + 0.01))));
+    err_shifted =
+        std::max(err_shifted, std::abs(p.v(0, static_cast<Eigen::Index>(i)) - amp * std::sin(2 * M_PI * (x + 0.01))));
   }
   INFO("max |v - v_exact| / A = " << err / amp << " (0.99 c would give " << err_shifted / amp << ")");
   CHECK(err / amp < 0.02);

@@ -118,7 +118,6 @@ void check_support_and_smoothness() {
   }
 }
 
-
 }  // namespace
 
 TEST_CASE("kernels integrate to one in 1, 2 and 3 dimensions", "[kernels]") {

@@ -158,9 +158,10 @@ double sph_energy_error(double dt, double t_end) {
 
 }  // namespace
 
-TEST_CASE("Leapfrog on a spring chain: energy error O(dt^2) below dt_crit = sqrt(m/k), bounded up to "
-          "it, divergent just above it",
-          "[stability][leapfrog]") {
+TEST_CASE(
+    "Leapfrog on a spring chain: energy error O(dt^2) below dt_crit = sqrt(m/k), bounded up to "
+    "it, divergent just above it",
+    "[stability][leapfrog]") {
   SECTION("second order") {
     // same end time T = 40 (several periods of the slowest mode, omega = 0.39)
     const double e1 = chain_energy_error(0.2 * dt_crit, 400), e2 = chain_energy_error(0.1 * dt_crit, 800),
@@ -188,8 +189,7 @@ TEST_CASE("Leapfrog in the SPH engine: the total energy error of a sound wave is
   // (third order: the kinetic and internal parts of the KDK update cancel to O(dt^2) per step);
   // the assertion is the second order the scheme promises, which a first-order slip (factor 2)
   // would fail.
-  const double e1 = sph_energy_error(0.008, 2.0), e2 = sph_energy_error(0.004, 2.0),
-               e3 = sph_energy_error(0.002, 2.0);
+  const double e1 = sph_energy_error(0.008, 2.0), e2 = sph_energy_error(0.004, 2.0), e3 = sph_energy_error(0.002, 2.0);
   INFO("max |dE| / E_kin: " << e1 << ", " << e2 << ", " << e3);
   CHECK(e1 / e2 > 3.2);
   CHECK(e2 / e3 > 3.2);

@@ -124,8 +124,7 @@ Store<D> make_set(Set kind, std::size_t n, const sph::Box<D>& box, Hs hs, double
         const sph::Vec<D> x = c + r * dir.normalized();
         if (!box.contains(x)) continue;
         p.append(x, sph::Vec<D>::Zero(), 1.0, 1.0);
-        density.push_back(double(n) * 3.0 / (4 * std::numbers::pi * a * a * a) *
-                          std::pow(1 + r * r / (a * a), -2.5));
+        density.push_back(double(n) * 3.0 / (4 * std::numbers::pi * a * a * a) * std::pow(1 + r * r / (a * a), -2.5));
       }
       break;
     }
@@ -179,21 +178,19 @@ std::vector<Entry<D>> row(const sph::NeighbourLists<D>& lists, Index i, const st
 // r^2 consistent with r_ij. Checked in plain code, one assertion per row, to keep the test fast.
 template <int D>
 std::string row_mismatch(const std::vector<Entry<D>>& got, const std::vector<Entry<D>>& expect, double scale) {
-  if (got.size() != expect.size())
-    return sph::message(got.size(), " neighbours, expected ", expect.size());
+  if (got.size() != expect.size()) return sph::message(got.size(), " neighbours, expected ", expect.size());
   for (std::size_t k = 0; k < got.size(); ++k) {
     const auto& [jg, rg, r2g] = got[k];
     const auto& [je, re, r2e] = expect[k];
     bool same = jg == je && std::abs(r2g - r2e) <= 1e-13 * scale * scale;
     for (int d = 0; d < D; ++d) same = same && std::abs(rg[d] - re[d]) <= 1e-13 * scale;
-    if (!same)
-      return sph::message("entry ", k, ": j = ", jg, " r2 = ", r2g, ", expected j = ", je, " r2 = ", r2e);
+    if (!same) return sph::message("entry ", k, ": j = ", jg, " r2 = ", r2g, ", expected j = ", je, " r2 = ", r2e);
   }
   return {};
 }
 template <int D>
-void require_same_rows(const std::vector<Entry<D>>& got, const std::vector<Entry<D>>& expect, double scale,
-                       Index i, const char* what) {
+void require_same_rows(const std::vector<Entry<D>>& got, const std::vector<Entry<D>>& expect, double scale, Index i,
+                       const char* what) {
   const std::string m = row_mismatch<D>(got, expect, scale);
   if (!m.empty()) FAIL(what << ": particle " << i << ": " << m);
 }
@@ -392,9 +389,11 @@ TEST_CASE("rebuilding after moving the particles gives the lists of a fresh buil
       const std::size_t kf = where[static_cast<std::size_t>(p.id[k])];
       std::vector<std::tuple<long long, double, double, double>> ra, rb;
       for (std::size_t e = a.offsets[k]; e < a.offsets[k + 1]; ++e)
-        ra.emplace_back(p.id[a.neighbours[e]], a.rij(0, Eigen::Index(e)), a.rij(1, Eigen::Index(e)), a.rij(2, Eigen::Index(e)));
+        ra.emplace_back(p.id[a.neighbours[e]], a.rij(0, Eigen::Index(e)), a.rij(1, Eigen::Index(e)),
+                        a.rij(2, Eigen::Index(e)));
       for (std::size_t e = b.offsets[kf]; e < b.offsets[kf + 1]; ++e)
-        rb.emplace_back(fresh_store.id[b.neighbours[e]], b.rij(0, Eigen::Index(e)), b.rij(1, Eigen::Index(e)), b.rij(2, Eigen::Index(e)));
+        rb.emplace_back(fresh_store.id[b.neighbours[e]], b.rij(0, Eigen::Index(e)), b.rij(1, Eigen::Index(e)),
+                        b.rij(2, Eigen::Index(e)));
       std::sort(ra.begin(), ra.end());
       std::sort(rb.begin(), rb.end());
       REQUIRE(ra == rb);
@@ -531,7 +530,8 @@ TEST_CASE("for_all calls for each particle do not depend on the thread count", "
 #endif
 }
 
-TEST_CASE("for_all_spans: each particle once, its neighbours those of the brute force, in for_all's order", "[octree]") {
+TEST_CASE("for_all_spans: each particle once, its neighbours those of the brute force, in for_all's order",
+          "[octree]") {
   // Periodic and open, gather and symmetric: the span of i holds exactly the (j, r_ij, r^2) the
   // brute force finds (as a sorted set) and the octree's for_all visits (in its order).
   for (const bool periodic : {true, false}) {
@@ -546,11 +546,13 @@ TEST_CASE("for_all_spans: each particle once, its neighbours those of the brute 
       const auto spans = [&](const auto& finder) {
         std::vector<std::vector<Hit>> out(p.size());
         std::vector<int> seen(p.size(), 0);
-        finder.for_all_spans(support, q, [] { return 0; }, [&](int&, const sph::NeighbourSpan<3, double>& s) {
+        finder.for_all_spans(
+            support, q, [] { return 0; },
+            [&](int&, const sph::NeighbourSpan<3, double>& s) {
           ++seen[s.i];
           for (std::size_t k = 0; k < s.count; ++k)
             out[s.i].emplace_back(Index(s.j[k]), s.rij[0][k], s.rij[1][k], s.rij[2][k], s.r2[k]);
-        });
+            });
         for (int c : seen) REQUIRE(c == 1);
         return out;
       };
@@ -603,7 +605,8 @@ TEST_CASE("bad input is refused with the particle and the coordinate named", "[o
   {
     auto p = base;
     p.x(2, 42) = 1.5;
-    throws_with(p, box, "particle 42 (id " + std::to_string(p.id[42]) + ") has coordinate x[2] = 1.5, outside the box [0, 1]");
+    throws_with(p, box,
+                "particle 42 (id " + std::to_string(p.id[42]) + ") has coordinate x[2] = 1.5, outside the box [0, 1]");
   }
   {
     auto p = base;
@@ -652,7 +655,8 @@ TEST_CASE("bad input is refused with the particle and the coordinate named", "[o
   h[60] = -1;
   CHECK_THROWS_WITH(tree.refit_h(h), Catch::Contains("particle 60 has h = -1"));
   const auto none = [](auto&&...) {};
-  CHECK_THROWS_WITH(tree.for_all(std::numeric_limits<double>::quiet_NaN(), Query::gather, none), Catch::Contains("support = nan"));
+  CHECK_THROWS_WITH(tree.for_all(std::numeric_limits<double>::quiet_NaN(), Query::gather, none),
+                    Catch::Contains("support = nan"));
   CHECK_THROWS_WITH(tree.for_each_neighbour(100, 0.1, none), Catch::Contains("particle 100 out of range"));
   CHECK_THROWS_WITH(tree.for_each_neighbour(0, -0.1, none), Catch::Contains("radius = -0.1"));
   auto pb = base;
@@ -686,7 +690,8 @@ TEST_CASE("build(x, h, box) reads a store in curve order and refuses one that is
   {
     auto p = shuffled;
     p.x(1, 17) = std::numeric_limits<double>::quiet_NaN();
-    CHECK_THROWS_WITH(tree.build(p.x, p.h, box), Catch::Contains("Octree::build: particle 17 has coordinate x[1] = NaN"));
+    CHECK_THROWS_WITH(tree.build(p.x, p.h, box),
+                      Catch::Contains("Octree::build: particle 17 has coordinate x[1] = NaN"));
   }
   // order_along_curve, then build(x, h, box): the tree of build(particles, box), nothing moved.
   Store<3> sorted = shuffled, conv = shuffled;
@@ -701,7 +706,8 @@ TEST_CASE("build(x, h, box) reads a store in curve order and refuses one that is
   REQUIRE(tree.nodes().size() == reference.nodes().size());
   for (std::size_t c = 0; c < tree.nodes().size(); ++c) {
     const auto &a = tree.nodes()[c], &b = reference.nodes()[c];
-    REQUIRE(std::tie(a.lo, a.hi, a.hmax, a.first, a.count, a.skip) == std::tie(b.lo, b.hi, b.hmax, b.first, b.count, b.skip));
+    REQUIRE(std::tie(a.lo, a.hi, a.hmax, a.first, a.count, a.skip) ==
+            std::tie(b.lo, b.hi, b.hmax, b.first, b.count, b.skip));
   }
   compare_with_brute_force<3>(sorted, box);  // and its queries are the oracle's
   const auto lists = tree.neighbour_lists(support, Query::symmetric, true);

@@ -99,17 +99,18 @@ std::pair<Pairing, Pairing> relax(double t_end) {
 
 }  // namespace
 
-TEST_CASE("Pairing instability: M4 at 268 neighbours pairs particles up, Wendland C2 at the same "
-          "neighbour number keeps them apart (Dehnen & Aly 2012)",
-          "[stability][pairing]") {
+TEST_CASE(
+    "Pairing instability: M4 at 268 neighbours pairs particles up, Wendland C2 at the same "
+    "neighbour number keeps them apart (Dehnen & Aly 2012)",
+    "[stability][pairing]") {
   // t = 5: five sound crossings of the box, 50 of the lattice spacing. Measured: M4 0.61 dx at
   // t = 2, pairs from t = 3 on, min 0.07 dx and 68 % paired at t = 5; C2 0.77 ... 0.83 dx
   // throughout.
   const auto [m4_0, m4] = relax<Lattice<CubicSpline>>(5.0);
   const auto [c2_0, c2] = relax<Lattice<WendlandC2>>(5.0);
-  INFO("min separation / dx: M4 " << m4_0.min_separation << " -> " << m4.min_separation << " (paired "
-                                  << m4.paired << "), C2 " << c2_0.min_separation << " -> " << c2.min_separation
-                                  << " (paired " << c2.paired << ")");
+  INFO("min separation / dx: M4 " << m4_0.min_separation << " -> " << m4.min_separation << " (paired " << m4.paired
+                                  << "), C2 " << c2_0.min_separation << " -> " << c2.min_separation << " (paired "
+                                  << c2.paired << ")");
   CHECK(m4_0.min_separation > 0.8);
   CHECK(c2_0.min_separation > 0.8);
   // M4: pairs form (closer than dx/2) for a sizeable fraction of the particles.

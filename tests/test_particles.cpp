@@ -19,14 +19,18 @@ namespace {
 using Adiabatic3 = sph::Particles<3>;
 constexpr sph::Fields isothermal{.energy = false};
 using Isothermal1 = sph::Particles<1, double, isothermal>;
-constexpr sph::Fields everything{.energy = true, .xsph = true, .continuity = true, .alpha = true,
-                                 .velocity_gradients = true, .alpha_rate = true};
+constexpr sph::Fields everything{
+    .energy = true, .xsph = true, .continuity = true, .alpha = true, .velocity_gradients = true, .alpha_rate = true};
 using Full2f = sph::Particles<2, float, everything>;
 
 template <class P>
-concept HasEnergy = requires(P p) { p.u[0]; };
+concept HasEnergy = requires(P p) {
+  p.u[0];
+};
 template <class P>
-concept HasXsph = requires(P p) { p.vxsph.col(0); };
+concept HasXsph = requires(P p) {
+  p.vxsph.col(0);
+};
 
 template <class P>
 P lattice(std::size_t n) {
@@ -88,16 +92,16 @@ TEST_CASE("permute in place = the out-of-place definition, for a random permutat
   std::size_t fields = 0;
   Full2f::zip_fields(
       [&](std::string_view name, const auto& out, const auto& in) {
-        ++fields;
-        for (std::size_t k = 0; k < n; ++k) {
-          if constexpr (requires { out.col(0); }) {
-            INFO(name << " " << k);
-            REQUIRE(out.col(static_cast<Eigen::Index>(k)) == in.col(static_cast<Eigen::Index>(perm[k])));
-          } else {
-            INFO(name << " " << k);
-            REQUIRE(out[k] == in[perm[k]]);
-          }
-        }
+    ++fields;
+    for (std::size_t k = 0; k < n; ++k) {
+      if constexpr (requires { out.col(0); }) {
+        INFO(name << " " << k);
+        REQUIRE(out.col(static_cast<Eigen::Index>(k)) == in.col(static_cast<Eigen::Index>(perm[k])));
+      } else {
+        INFO(name << " " << k);
+        REQUIRE(out[k] == in[perm[k]]);
+      }
+    }
       },
       q, p);
   CHECK(fields == 18);
@@ -186,8 +190,14 @@ TEST_CASE("bad particles are refused with the particle and the field named", "[p
   msg = what_of([&] { bad.validate(); });
   CHECK_THAT(msg, Catch::Contains("'rho'") && Catch::Contains("2 entries"));
 
-  msg = what_of([&] { bad = p; bad.permute({0, 1, 1, 3}); });
+  msg = what_of([&] {
+    bad = p;
+    bad.permute({0, 1, 1, 3});
+  });
   CHECK_THAT(msg, Catch::Contains("repeated"));
-  msg = what_of([&] { bad = p; bad.permute({0, 1}); });
+  msg = what_of([&] {
+    bad = p;
+    bad.permute({0, 1});
+  });
   CHECK_THAT(msg, Catch::Contains("2 entries for 4 particles"));
 }

@@ -90,16 +90,18 @@ TEST_CASE("Planner: bad tables and targets throw InputError naming the problem",
   CHECK(plan_resolution("g", 2.5e-3, table) == 400);  // extrapolated, within 4 x
   const std::string no_col = temp_file("planner_no_col.csv", "method,n,wall_s,L1_rho,L1_v\ng,100,1,1,1\n");
   CHECK_THROWS_WITH(read_accuracy_table(no_col), Catch::Contains("planner_no_col.csv") && Catch::Contains("L1_p"));
-  const std::string bad = temp_file("planner_bad.csv", "method,n,wall_s,L1_rho,L1_v,L1_p\ng,100,1,1,1,1\ng,200,x,1,1,1\n");
-  CHECK_THROWS_WITH(read_accuracy_table(bad), Catch::Contains("planner_bad.csv:3") && Catch::Contains("wall_s") &&
-                                                  Catch::Contains("'x'"));
+  const std::string bad =
+      temp_file("planner_bad.csv", "method,n,wall_s,L1_rho,L1_v,L1_p\ng,100,1,1,1,1\ng,200,x,1,1,1\n");
+  CHECK_THROWS_WITH(read_accuracy_table(bad),
+                    Catch::Contains("planner_bad.csv:3") && Catch::Contains("wall_s") && Catch::Contains("'x'"));
   CHECK_THROWS_WITH(read_accuracy_table(std::string(SPH_BINARY_DIR) + "/no_such_table.csv"),
                     Catch::Contains("cannot open"));
 }
 
-TEST_CASE("Planner on the compiled-in Sod table: the measured errors fall with resolution, and the "
-          "plan meets the target by the table's own points",
-          "[planner]") {
+TEST_CASE(
+    "Planner on the compiled-in Sod table: the measured errors fall with resolution, and the "
+    "plan meets the target by the table's own points",
+    "[planner]") {
   const auto& t = sod_accuracy_table();
   REQUIRE(t.size() >= 10);
   // Godunov at the table's 800 cells: a target just above its error there asks for <= 800 cells.

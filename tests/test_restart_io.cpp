@@ -114,8 +114,8 @@ Store initial_oscillators() {
 }  // namespace
 
 TEST_CASE("a restart snapshot holds every field and the run state bit for bit", "[io][restart]") {
-  constexpr sph::Fields all{.energy = true, .xsph = true, .continuity = true, .alpha = true,
-                            .velocity_gradients = true, .alpha_rate = true};
+  constexpr sph::Fields all{
+      .energy = true, .xsph = true, .continuity = true, .alpha = true, .velocity_gradients = true, .alpha_rate = true};
   using P = sph::Particles<3, double, all>;
   sph::test::TempDir dir("restart-bits");
   const P p = sph::test::random_store<P>(777, 5);
@@ -235,8 +235,8 @@ TEST_CASE("snapshot_differences finds one changed bit, attribute or dataset", "[
   sph::io::write_snapshot(b, q, meta_at(state), &state);
   std::vector<std::string> d = sph::io::snapshot_differences(a, b);
   REQUIRE(d.size() == 2);  // the dataset and its restart link
-  CHECK_THAT(d[0], Catch::Contains("Densities") && Catch::Contains("1 of 64 elements differ") &&
-                       Catch::Contains("index 11"));
+  CHECK_THAT(d[0],
+             Catch::Contains("Densities") && Catch::Contains("1 of 64 elements differ") && Catch::Contains("index 11"));
 
   sph::RunState later = state;
   later.dt = std::nextafter(later.dt, 1.0);

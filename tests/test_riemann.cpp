@@ -35,8 +35,7 @@ const std::array<ToroTest, 5> toro = {{
     {{1.0, -2.0, 0.4}, {1.0, 2.0, 0.4}, 0.00189, 0.00000, 0.02185, 0.02185, 5, 5, 5},
     {{1.0, 0.0, 1000.0}, {1.0, 0.0, 0.01}, 460.894, 19.5975, 0.57506, 5.99924, 3, 4, 5},
     {{1.0, 0.0, 0.01}, {1.0, 0.0, 100.0}, 46.0950, -6.19633, 5.99242, 0.57511, 4, 5, 5},
-    {{5.99924, 19.5975, 460.894}, {5.99242, -6.19633, 46.0950}, 1691.64, 8.68975, 14.2823,
-     31.0426, 2, 5, 4},
+    {{5.99924, 19.5975, 460.894}, {5.99242, -6.19633, 46.0950}, 1691.64, 8.68975, 14.2823, 31.0426, 2, 5, 4},
 }};
 
 // Half a unit in the last printed decimal, plus room for the rounding of the printed input data.
@@ -72,8 +71,7 @@ void check_conservation(const ExactRiemann& rs, double t, double X) {
   }
   const Conserved uL = conserved(rs.at(-X, 0)), uR = conserved(rs.at(X, 0));
   const Conserved fL = flux(rs.left(), g), fR = flux(rs.right(), g);
-  const Conserved expect{X * (uL.m + uR.m) - t * (fR.m - fL.m),
-                         X * (uL.mom + uR.mom) - t * (fR.mom - fL.mom),
+  const Conserved expect{X * (uL.m + uR.m) - t * (fR.m - fL.m), X * (uL.mom + uR.mom) - t * (fR.mom - fL.mom),
                          X * (uL.e + uR.e) - t * (fR.e - fL.e)};
   // At most 5 discontinuities of size <= 2 max|U|, each wrong by <= dx: 10 max|U| dx, and the
   // fans' smooth midpoint error, far smaller.
@@ -89,8 +87,7 @@ double box_for(const ExactRiemann& rs, double t) {
   double s = std::max(std::abs(rs.left().v) + c(rs.left()), std::abs(rs.right().v) + c(rs.right()));
   if (rs.left_wave() == Wave::shock) s = std::max(s, std::abs(rs.shock_speed_L()));
   if (rs.right_wave() == Wave::shock) s = std::max(s, std::abs(rs.shock_speed_R()));
-  if (rs.vacuum())
-    s = std::max({s, std::abs(rs.vacuum_front_left()), std::abs(rs.vacuum_front_right())});
+  if (rs.vacuum()) s = std::max({s, std::abs(rs.vacuum_front_left()), std::abs(rs.vacuum_front_right())});
   return 1.05 * s * t + 1e-3;
 }
 
@@ -160,21 +157,19 @@ TEST_CASE("Sod: Rankine-Hugoniot shock speed and the left fan's edges", "[rieman
   CHECK(rs.at(xc - 1e-9, t).eps == Approx(rs.p_star() / (0.4 * rs.rho_star_left())));
 }
 
-TEST_CASE("Integral conservation law over a box holding every wave, all wave patterns",
-          "[riemann]") {
+TEST_CASE("Integral conservation law over a box holding every wave, all wave patterns", "[riemann]") {
   const double g = 1.4;
   std::vector<std::pair<Primitive, Primitive>> cases;
   for (const auto& T : toro) cases.push_back({T.L, T.R});
-  cases.push_back({{1, -4, 0.4}, {1, 4, 0.4}});          // vacuum generation
-  cases.push_back({{1, 0, 1}, {0, 0, 0}});               // right state vacuum
-  cases.push_back({{0, 0, 0}, {0.5, -1, 0.3}});          // left state vacuum
-  cases.push_back({{1, 1, 0}, {1, -1, 0}});              // Noh: cold gas collides
-  cases.push_back({{1, 0, 1}, {0.2, 0, 0}});             // hot gas shocks cold gas
-  cases.push_back({{0.3, 2, 0.2}, {2, -0.5, 4}});        // shock | shock, moving contact
-  cases.push_back({{3, -1, 2}, {0.4, 1.5, 0.05}});       // rarefaction | rarefaction
+  cases.push_back({{1, -4, 0.4}, {1, 4, 0.4}});     // vacuum generation
+  cases.push_back({{1, 0, 1}, {0, 0, 0}});          // right state vacuum
+  cases.push_back({{0, 0, 0}, {0.5, -1, 0.3}});     // left state vacuum
+  cases.push_back({{1, 1, 0}, {1, -1, 0}});         // Noh: cold gas collides
+  cases.push_back({{1, 0, 1}, {0.2, 0, 0}});        // hot gas shocks cold gas
+  cases.push_back({{0.3, 2, 0.2}, {2, -0.5, 4}});   // shock | shock, moving contact
+  cases.push_back({{3, -1, 2}, {0.4, 1.5, 0.05}});  // rarefaction | rarefaction
   for (const auto& [L, R] : cases) {
-    INFO("left (" << L.rho << ", " << L.v << ", " << L.p << ") right (" << R.rho << ", " << R.v
-                  << ", " << R.p << ")");
+    INFO("left (" << L.rho << ", " << L.v << ", " << L.p << ") right (" << R.rho << ", " << R.v << ", " << R.p << ")");
     const ExactRiemann rs(L, R, g);
     const double t = 0.1;
     check_conservation(rs, t, box_for(rs, t));
@@ -184,26 +179,23 @@ TEST_CASE("Integral conservation law over a box holding every wave, all wave pat
 TEST_CASE("Inside the fans: Riemann invariant, entropy and xi = u -+ c hold", "[riemann]") {
   const double g = 1.4;
   // Test 1 (left fan), Toro test 4 (right fan), the vacuum-generating case (both fans).
-  for (const auto& [L, R] : std::vector<std::pair<Primitive, Primitive>>{
-           {{1, 0, 1}, {0.125, 0, 0.1}}, {{1, 0, 0.01}, {1, 0, 100}}, {{1, -4, 0.4}, {1, 4, 0.4}}}) {
+  for (const auto& [L, R] : std::vector<std::pair<Primitive, Primitive>>{{{1, 0, 1}, {0.125, 0, 0.1}},
+                                                                         {{1, 0, 0.01}, {1, 0, 100}},
+                                                                         {{1, -4, 0.4}, {1, 4, 0.4}}}) {
     const ExactRiemann rs(L, R, g);
     auto c = [g](double rho, double p) { return std::sqrt(g * p / rho); };
     for (double xi = -10; xi <= 10; xi += 0.01) {
       const auto s = rs.sample(xi);
       if (s.rho <= 0) continue;
       const double cs = c(s.rho, s.p);
-      const bool left_fan = rs.left_wave() == Wave::rarefaction &&
-                            std::abs(xi - (s.v - cs)) < 1e-9 && s.rho != L.rho;
-      const bool right_fan = rs.right_wave() == Wave::rarefaction &&
-                             std::abs(xi - (s.v + cs)) < 1e-9 && s.rho != R.rho;
+      const bool left_fan = rs.left_wave() == Wave::rarefaction && std::abs(xi - (s.v - cs)) < 1e-9 && s.rho != L.rho;
+      const bool right_fan = rs.right_wave() == Wave::rarefaction && std::abs(xi - (s.v + cs)) < 1e-9 && s.rho != R.rho;
       if (left_fan) {
-        CHECK(s.v + 2 * cs / (g - 1) ==
-              Approx(L.v + 2 * c(L.rho, L.p) / (g - 1)).epsilon(1e-12));
+        CHECK(s.v + 2 * cs / (g - 1) == Approx(L.v + 2 * c(L.rho, L.p) / (g - 1)).epsilon(1e-12));
         CHECK(s.p / std::pow(s.rho, g) == Approx(L.p / std::pow(L.rho, g)).epsilon(1e-12));
       }
       if (right_fan) {
-        CHECK(s.v - 2 * cs / (g - 1) ==
-              Approx(R.v - 2 * c(R.rho, R.p) / (g - 1)).epsilon(1e-12));
+        CHECK(s.v - 2 * cs / (g - 1) == Approx(R.v - 2 * c(R.rho, R.p) / (g - 1)).epsilon(1e-12));
         CHECK(s.p / std::pow(s.rho, g) == Approx(R.p / std::pow(R.rho, g)).epsilon(1e-12));
       }
     }
@@ -213,9 +205,7 @@ TEST_CASE("Inside the fans: Riemann invariant, entropy and xi = u -+ c hold", "[
     for (double xi = -10; xi <= 10; xi += 0.001) {
       const auto s = rs.sample(xi);
       if (s.rho == 0 || s.rho == L.rho || s.rho == R.rho) continue;
-      if (!rs.vacuum() &&
-          (s.rho == rs.rho_star_left() || s.rho == rs.rho_star_right()))
-        continue;
+      if (!rs.vacuum() && (s.rho == rs.rho_star_left() || s.rho == rs.rho_star_right())) continue;
       const double cs = c(s.rho, s.p);
       if (std::abs(xi - (s.v - cs)) < 1e-9 || std::abs(xi - (s.v + cs)) < 1e-9) continue;
       ++unexplained;
@@ -305,8 +295,7 @@ TEST_CASE("Bad input is rejected with InputError", "[riemann]") {
   CHECK_THROWS_AS(ExactRiemann(ok, {1, 0, -1}, 1.4), sph::InputError);
   CHECK_THROWS_AS(ExactRiemann(ok, {1, nan, 1}, 1.4), sph::InputError);
   CHECK_THROWS_AS(ExactRiemann({0, 0, 1}, ok, 1.4), sph::InputError);
-  CHECK_THROWS_WITH(ExactRiemann(ok, {1, 0, -1}, 1.4), Catch::Contains("right") &&
-                                                          Catch::Contains("pressure"));
+  CHECK_THROWS_WITH(ExactRiemann(ok, {1, 0, -1}, 1.4), Catch::Contains("right") && Catch::Contains("pressure"));
   const ExactRiemann rs(ok, ok, 1.4);
   CHECK_THROWS_AS(rs.sample(nan), sph::InputError);
   CHECK_THROWS_AS(rs.at(0, -1), sph::InputError);
@@ -330,13 +319,11 @@ TEST_CASE("l1_error: mean |f - exact| over the points in the window", "[l1]") {
   std::vector<double> short_f(f.begin(), f.end() - 1);
   CHECK_THROWS_AS(l1_error(x, short_f, exact, -1, 1), sph::InputError);
   f[50] = std::numeric_limits<double>::quiet_NaN();
-  CHECK_THROWS_WITH(l1_error(x, f, exact, -1, 1, "rho"),
-                    Catch::Contains("rho") && Catch::Contains("50"));
+  CHECK_THROWS_WITH(l1_error(x, f, exact, -1, 1, "rho"), Catch::Contains("rho") && Catch::Contains("50"));
   CHECK_NOTHROW(l1_error(x, f, exact, 0.5, 1));  // the NaN is outside this window
 }
 
-TEST_CASE("riemann_l1: the exact solution itself has zero error, a shift has a known one",
-          "[l1]") {
+TEST_CASE("riemann_l1: the exact solution itself has zero error, a shift has a known one", "[l1]") {
   const ExactRiemann rs({1, 0, 1}, {0.125, 0, 0.1}, 1.4);
   const double t = 0.2;
   std::vector<double> x, rho, v, p;

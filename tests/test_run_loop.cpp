@@ -69,7 +69,7 @@ TEST_CASE("output schedules: evenly spaced times end on t_end, bad lists are ref
   const auto s = OutputSchedule::evenly_spaced(0.3, 3);
   REQUIRE(s.times().size() == 4);
   CHECK(s.times().front() == 0);
-  CHECK(s.times().back() == 0.3);  // t_end itself, not 3 * (0.3 / 3)
+  CHECK(s.times().back() == 0.3);   // t_end itself, not 3 * (0.3 / 3)
   CHECK(s.time(1) == 0.3 * 1 / 3);  // t_k = t_end k / K, as the programs compute it
   CHECK(s.time(4) == std::numeric_limits<double>::infinity());
   CHECK(OutputSchedule::evenly_spaced(1, 0).empty());
@@ -223,8 +223,8 @@ TEST_CASE("a run restarted from its middle snapshot ends bit-identical to the un
   CHECK(first.outputs[1].name == sph::run::snapshot_path(full.path, 1).string());
 
   sph::io::SnapshotMeta meta;
-  auto again = sph::io::restart_from<Tube>(sph::run::snapshot_path(full.path, 1), tube_parameters(), {.scene = "sod"},
-                                           &meta);
+  auto again =
+      sph::io::restart_from<Tube>(sph::run::snapshot_path(full.path, 1), tube_parameters(), {.scene = "sod"}, &meta);
   CHECK(again.state().time == t_end / 2);
   CHECK(again.state().outputs_written == 2);
   const auto rest = sph::run::run(again, options(resumed));
@@ -236,8 +236,8 @@ TEST_CASE("a run restarted from its middle snapshot ends bit-identical to the un
   for (const auto& d : diff) UNSCOPED_INFO("field " << d << " differs");
   CHECK(diff.empty());
   // The last snapshot of each run is the same file, dataset for dataset and attribute for attribute.
-  const auto files = sph::io::snapshot_differences(sph::run::snapshot_path(full.path, 2),
-                                                   sph::run::snapshot_path(resumed.path, 2));
+  const auto files =
+      sph::io::snapshot_differences(sph::run::snapshot_path(full.path, 2), sph::run::snapshot_path(resumed.path, 2));
   for (const auto& d : files) UNSCOPED_INFO(d);
   CHECK(files.empty());
   CHECK(resumed.entries() == std::vector<std::string>{"snapshot_0002.hdf5"});
@@ -270,9 +270,9 @@ TEST_CASE("a restart with other parameters or from another scene is refused, nam
   CHECK_THROWS_WITH(sph::io::restart_from<Tube>(file, tube_parameters(), {.scene = "sedov"}),
                     Catch::Contains("'sod'") && Catch::Contains("'sedov'"));
   CHECK_THROWS_WITH(sph::io::restart_from<Tube>(file, tube_parameters(), {.params = {{"Flags:--particles", "180"}}}),
-                    Catch::Contains("Parameters/Flags:--particles") && Catch::Contains("90") &&
-                        Catch::Contains("180"));
+                    Catch::Contains("Parameters/Flags:--particles") && Catch::Contains("90") && Catch::Contains("180"));
   // The matching settings restart.
-  const auto ok = sph::io::restart_from<Tube>(file, tube_parameters(), {.scene = "sod", .params = {{"Flags:--particles", "90"}}});
+  const auto ok =
+      sph::io::restart_from<Tube>(file, tube_parameters(), {.scene = "sod", .params = {{"Flags:--particles", "90"}}});
   check_same_run(ok.state(), sim.state());
 }

@@ -47,12 +47,11 @@ struct Ode {
     const double h = std::log(lambda_end) / n;
     double s = 0;
     auto axpy = [](const std::array<double, 4>& a, double c, const std::array<double, 4>& b) {
-      return std::array<double, 4>{a[0] + c * b[0], a[1] + c * b[1], a[2] + c * b[2],
-                                   a[3] + c * b[3]};
+      return std::array<double, 4>{a[0] + c * b[0], a[1] + c * b[1], a[2] + c * b[2], a[3] + c * b[3]};
     };
     for (int i = 0; i < n; ++i) {
-      const auto k1 = rhs(s, y), k2 = rhs(s + h / 2, axpy(y, h / 2, k1)),
-                 k3 = rhs(s + h / 2, axpy(y, h / 2, k2)), k4 = rhs(s + h, axpy(y, h, k3));
+      const auto k1 = rhs(s, y), k2 = rhs(s + h / 2, axpy(y, h / 2, k1)), k3 = rhs(s + h / 2, axpy(y, h / 2, k2)),
+                 k4 = rhs(s + h, axpy(y, h, k3));
       for (int c = 0; c < 4; ++c) y[c] += h / 6 * (k1[c] + 2 * k2[c] + 2 * k3[c] + k4[c]);
       s += h;
     }
@@ -74,8 +73,7 @@ const std::array<double, 5> gammas = {1.1, 1.4, 5.0 / 3.0, 2.0, 3.0};
 
 }  // namespace
 
-TEST_CASE("alpha and xi0 agree with an independent integration of the similarity ODEs",
-          "[sedov]") {
+TEST_CASE("alpha and xi0 agree with an independent integration of the similarity ODEs", "[sedov]") {
   for (int D = 1; D <= 3; ++D)
     for (double g : gammas) {
       INFO("D = " << D << ", gamma = " << g);
@@ -129,16 +127,14 @@ TEST_CASE("Quadrature of the profile: energy E and the swept-up mass", "[sedov]"
     }
 }
 
-TEST_CASE("Strong-shock jump: rho2/rho0 = (g+1)/(g-1), u2 = 2U/(g+1), p2 = 2 rho0 U^2/(g+1)",
-          "[sedov]") {
+TEST_CASE("Strong-shock jump: rho2/rho0 = (g+1)/(g-1), u2 = 2U/(g+1), p2 = 2 rho0 U^2/(g+1)", "[sedov]") {
   for (int D = 1; D <= 3; ++D)
     for (double g : gammas) {
       INFO("D = " << D << ", gamma = " << g);
       const double rho0 = 2, t = 0.7;
       const SedovTaylor s(D, g, 3, rho0);
       const double R = s.shock_radius(t), U = s.shock_speed(t);
-      CHECK(U == Approx((s.shock_radius(t * (1 + 1e-6)) - s.shock_radius(t * (1 - 1e-6))) /
-                        (2e-6 * t)).epsilon(1e-8));
+      CHECK(U == Approx((s.shock_radius(t * (1 + 1e-6)) - s.shock_radius(t * (1 - 1e-6))) / (2e-6 * t)).epsilon(1e-8));
       const auto behind = s.at(R, t), just = s.at(R * (1 - 1e-12), t), ahead = s.at(R * (1 + 1e-12), t);
       CHECK(behind.rho / rho0 == Approx((g + 1) / (g - 1)).epsilon(1e-13));
       CHECK(just.rho / rho0 == Approx((g + 1) / (g - 1)).epsilon(1e-8));

@@ -29,7 +29,7 @@ std::uint64_t naive_interleave(const std::array<std::uint64_t, D>& c) {
 template <int D>
 void check_morton() {
   std::mt19937_64 rng(12345 + D);
-  const std::uint64_t top = (1ULL << sph::morton_bits<D>) - 1;
+  const std::uint64_t top = (1ULL << sph::morton_bits<D>)-1;
   std::uniform_int_distribution<std::uint64_t> cell(0, top);
   for (int t = 0; t < 20000; ++t) {
     std::array<std::uint64_t, D> c;
@@ -190,13 +190,15 @@ TEST_CASE("order_along_curve refuses bad input, naming the particle, and leaves 
   {
     auto p = base;
     p.x(1, 17) = std::numeric_limits<double>::quiet_NaN();
-    throws_with(p, box, "order_along_curve: particle 17 (id " + std::to_string(p.id[17]) + ") has coordinate x[1] = NaN");
+    throws_with(p, box,
+                "order_along_curve: particle 17 (id " + std::to_string(p.id[17]) + ") has coordinate x[1] = NaN");
   }
   {
     auto p = base;
     p.x(2, 42) = 1.5;
     throws_with(p, box,
-                "particle 42 (id " + std::to_string(p.id[42]) + ") has coordinate x[2] = 1.5, outside the box [0, 0.5]");
+                "particle 42 (id " + std::to_string(p.id[42]) +
+                    ") has coordinate x[2] = 1.5, outside the box [0, 0.5]");
   }
   {
     auto p = base;

@@ -12,8 +12,8 @@
 #include "problems/kelvin_helmholtz.hpp"
 #include "problems/shear_layer_stability.hpp"
 
-using sph::scenes::ShearLayer;
 using sph::scenes::shear_layer_mode;
+using sph::scenes::ShearLayer;
 using C = std::complex<double>;
 
 namespace {
@@ -53,8 +53,8 @@ TEST_CASE("shear layer: a thin incompressible layer is the vortex sheet, k |dU| 
   for (double d : {1e-3, 1e-4, 1e-5}) {
     const auto m = shear_layer_mode(tanh_layer(d, r1, r2, U1, U2, 1e12), k, C(k * cr, 0.8 * sigma));
     const double err = std::abs(m.growth_rate() / sigma - 1);
-    INFO("half-width " << d << ": growth " << m.growth_rate() << " vs " << sigma << ", phase speed "
-                       << m.phase_speed() << " vs " << cr);
+    INFO("half-width " << d << ": growth " << m.growth_rate() << " vs " << sigma << ", phase speed " << m.phase_speed()
+                       << " vs " << cr);
     // the finite thickness lowers the rate by O(k d): measured 1.6 k d at every d
     CHECK(err < 2 * k * d);
     if (d < 1e-3) CHECK(previous / err == Approx(10).epsilon(0.2));  // first order in d

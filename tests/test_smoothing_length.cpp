@@ -62,7 +62,8 @@ void check_converged(Particles<D> p, const Box<D>& box, double h0, double eta) {
     worst = std::max(worst, std::abs(target - p.h[i]) / p.h[i]);
     REQUIRE(p.rho[i] == Approx(rho).epsilon(1e-12));
   }
-  INFO(K::name << " D = " << D << " N = " << p.size() << " start h = " << h0 << ": worst |h - eta (m/rho)^(1/D)|/h = " << worst);
+  INFO(K::name << " D = " << D << " N = " << p.size() << " start h = " << h0
+               << ": worst |h - eta (m/rho)^(1/D)|/h = " << worst);
   CHECK(worst <= 1e-5);
 }
 
@@ -106,7 +107,8 @@ Box<D> unit_box(bool periodic) {
 
 }  // namespace
 
-TEST_CASE("h converges to 1e-5 relative on periodic lattices from starts 100 times too small or up to 16 times too large") {
+TEST_CASE(
+    "h converges to 1e-5 relative on periodic lattices from starts 100 times too small or up to 16 times too large") {
   check_converged<CubicSpline<1>, 1>(lattice_set<1>(64), unit_box<1>(true), 1e-4, 1.2);
   check_converged<CubicSpline<1>, 1>(lattice_set<1>(64), unit_box<1>(true), 0.3, 1.2);
   check_converged<CubicSpline<2>, 2>(lattice_set<2>(16), unit_box<2>(true), 1e-3, 1.2);
@@ -147,13 +149,14 @@ TEST_CASE("a particle whose h cannot converge is reported with its index, id and
   SmoothingLengthParams<double> prm;
   prm.max_iterations = 2;
   for (auto& h : p.h) h = 1e-4;  // far too small: two iterations cannot reach the root
-  CHECK_THROWS_MATCHES(solve_density_h<CubicSpline<3>>(p, bf, prm, [](Index, const auto&, double) {}),
-                       InstabilityError,
-                       Catch::Matchers::Predicate<InstabilityError>([](const InstabilityError& e) {
-                         const std::string w = e.what();
-                         return w.find("did not converge for particle 0 (id 4242) at x = (") != std::string::npos &&
-                                w.find("after 2 iterations") != std::string::npos;
-                       }, "names particle 0, id 4242, position and iterations"));
+  CHECK_THROWS_MATCHES(solve_density_h<CubicSpline<3>>(p, bf, prm, [](Index, const auto&, double) {}), InstabilityError,
+                       Catch::Matchers::Predicate<InstabilityError>(
+                           [](const InstabilityError& e) {
+    const std::string w = e.what();
+    return w.find("did not converge for particle 0 (id 4242) at x = (") != std::string::npos &&
+           w.find("after 2 iterations") != std::string::npos;
+                           },
+                           "names particle 0, id 4242, position and iterations"));
 }
 
 TEST_CASE("smoothing-length parameters out of range are refused") {

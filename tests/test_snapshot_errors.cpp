@@ -137,8 +137,8 @@ TEST_CASE("corrupt data fails its checksum, naming the dataset", "[io][errors]")
   at[2] = char(at[2] ^ 0x10);
   sph::test::write_bytes(file, bytes);
   const std::string msg = input_error([&] { sph::io::read_snapshot<P3>(file); });
-  CHECK_THAT(msg, Catch::Contains(file.string()) && Catch::Contains("PartType0/Densities") &&
-                      Catch::Contains("corrupt"));
+  CHECK_THAT(msg,
+             Catch::Contains(file.string()) && Catch::Contains("PartType0/Densities") && Catch::Contains("corrupt"));
 }
 
 TEST_CASE("a damaged file gives an InputError or exactly what was written, never garbage", "[io][errors]") {
@@ -169,8 +169,8 @@ TEST_CASE("a damaged file gives an InputError or exactly what was written, never
         sph::RunState s;
         const P3 q = sph::io::read_snapshot<P3>(file, &m, &s);
         const bool same = sph::test::differing_fields(p, q).empty() && m.time == 0.3 && m.params == meta.params &&
-                          m.scene == meta.scene && m.kernel_gamma == 2 && m.box_hi == meta.box_hi &&
-                          s.step == 4 && s.time == 0.3 && s.dt == 0.01 && s.outputs_written == 2;
+                          m.scene == meta.scene && m.kernel_gamma == 2 && m.box_hi == meta.box_hi && s.step == 4 &&
+                          s.time == 0.3 && s.dt == 0.01 && s.outputs_written == 2;
         return same ? 0 : 4;
       } catch (const sph::InputError& e) {
         return std::string(e.what()).find(file.string()) != std::string::npos ? 1 : 3;
@@ -183,8 +183,8 @@ TEST_CASE("a damaged file gives an InputError or exactly what was written, never
     intact += status == 0;
     refused += status == 1;
   };
-  for (const char* sig : {"OHDR", "OCHK", "FRHP", "FHDB", "FHIB", "BTHD", "BTIN", "BTLF", "FAHD", "FADB", "TREE",
-                          "SNOD", "HEAP"}) {
+  for (const char* sig :
+       {"OHDR", "OCHK", "FRHP", "FHDB", "FHIB", "BTHD", "BTIN", "BTLF", "FAHD", "FADB", "TREE", "SNOD", "HEAP"}) {
     for (std::size_t at = 0; at + 4 <= bytes.size(); ++at) {
       if (std::memcmp(&bytes[at], sig, 4) != 0) continue;
       INFO(sig << " at byte " << at);

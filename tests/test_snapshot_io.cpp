@@ -17,8 +17,8 @@
 
 namespace {
 
-constexpr sph::Fields everything{.energy = true, .xsph = true, .continuity = true, .alpha = true,
-                                 .velocity_gradients = true, .alpha_rate = true};
+constexpr sph::Fields everything{
+    .energy = true, .xsph = true, .continuity = true, .alpha = true, .velocity_gradients = true, .alpha_rate = true};
 constexpr sph::Fields isothermal{.energy = false};
 
 template <class P>
@@ -159,14 +159,14 @@ namespace {
 void write_gadget_ic(const std::filesystem::path& file, int n_gas, double box, double mass) {
   namespace h5 = sph::io::h5;
   const std::string name = file.string();
-  h5::Node root{h5::file_handle(H5Fcreate(file.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), name, "create"),
-                name, ""};
+  h5::Node root{h5::file_handle(H5Fcreate(file.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), name, "create"), name,
+                ""};
   {
     h5::Node header = h5::create_group(root, "Header");
     h5::Handle scalar = h5::space_handle(H5Screate(H5S_SCALAR), name, "Header", "space");
-    h5::Handle a = h5::attribute_handle(
-        H5Acreate2(header.id(), "BoxSize", H5T_NATIVE_DOUBLE, scalar.get(), H5P_DEFAULT, H5P_DEFAULT), name,
-        "Header", "BoxSize");
+    h5::Handle a = h5::attribute_handle(H5Acreate2(header.id(), "BoxSize", H5T_NATIVE_DOUBLE, scalar.get(), H5P_DEFAULT,
+                                                   H5P_DEFAULT),
+                                        name, "Header", "BoxSize");
     REQUIRE(H5Awrite(a.get(), H5T_NATIVE_DOUBLE, &box) >= 0);
     h5::write_attribute(header, "NumPart_ThisFile", std::vector<int>{n_gas, 5, 0, 0, 0, 0});
     h5::write_attribute(header, "NumPart_Total", std::vector<unsigned>{unsigned(n_gas), 5, 0, 0, 0, 0});

@@ -5,9 +5,9 @@
 
 #include <cmath>
 
+#include "problems/shock_tube.hpp"
 #include "sph/reference/analytic/l1.hpp"
 #include "sph/reference/analytic/riemann.hpp"
-#include "problems/shock_tube.hpp"
 
 using namespace sph;
 using scenes::ShockTubeDefaults;

@@ -79,8 +79,8 @@ Oscillation oscillation(const State& s) {
     vmax = std::max(vmax, v[i]);
     if (i > 0) tv += std::abs(v[i] - v[i - 1]);
   }
-  const double l1 = sph::analytic::l1_error(s.centres(), s.density(),
-                                            [](double x) { return sod().at(x, 0.2).rho; }, -0.4, 0.4);
+  const double l1 = sph::analytic::l1_error(
+      s.centres(), s.density(), [](double x) { return sod().at(x, 0.2).rho; }, -0.4, 0.4);
   return {(vmax - us) / us, tv / (2 * us) - 1, l1};
 }
 
@@ -95,8 +95,8 @@ State run_to(S scheme, double t) {
 TEST_CASE("Lax-Wendroff: the CFL limit sits at (|v| + c) dt/dx = 1, counting the flow speed",
           "[stability][grid][cfl]") {
   // A wave on a flow v0 = 0.5: at (|v| + c) dt/dx = 0.9 and 0.99 bounded for 3000 steps, at
-  // 1.01 and 1.1 the guards stop the run (growth beyond 1e3, or a pressure driven negative); and c dt/dx = 0.9 (below 1 without the flow)
-  // with (|v| + c) dt/dx = 1.1 fails too: it is |v| + c that counts.
+  // 1.01 and 1.1 the guards stop the run (growth beyond 1e3, or a pressure driven negative); and c dt/dx = 0.9 (below 1
+  // without the flow) with (|v| + c) dt/dx = 1.1 fails too: it is |v| + c that counts.
   const Index n = 64;
   const double eps = 1e-3, v0 = 0.5, dx = 1.0 / n;
   const State s = flowing_wave(n, eps, v0);
@@ -161,9 +161,10 @@ TEST_CASE("Lax-Wendroff on Sod with a forced dt: Courant 1.1 blows up, 0.9 runs 
   CHECK(bad.max_courant() > 1);
 }
 
-TEST_CASE("Sod without artificial viscosity: Lax-Wendroff and operator split overshoot behind "
-          "the shock, with it they do not",
-          "[stability][grid][viscosity][sod]") {
+TEST_CASE(
+    "Sod without artificial viscosity: Lax-Wendroff and operator split overshoot behind "
+    "the shock, with it they do not",
+    "[stability][grid][viscosity][sod]") {
   // Stated sizes (v overshoot above u*, as a fraction of u*; excess total variation of v):
   //   Lax-Wendroff, nu = 0:           overshoot > 15 %, excess TV > 40 %, not shrinking with N
   //   Lax-Wendroff, Lapidus nu = 1:   overshoot < 5 %,  excess TV < 8 %
@@ -177,10 +178,10 @@ TEST_CASE("Sod without artificial viscosity: Lax-Wendroff and operator split ove
     const auto os0 = oscillation(run_to(OperatorSplit(s, {}, {}, 0.0), 0.2));
     const auto os2 = oscillation(run_to(OperatorSplit(s), 0.2));
     const auto god = oscillation(run_to(Godunov(s), 0.2));
-    INFO("N = " << n << ": overshoot / excess TV: LW0 " << lw0.overshoot << " / " << lw0.excess_tv
-                << ", LW1 " << lw1.overshoot << " / " << lw1.excess_tv << ", OS0 " << os0.overshoot
-                << " / " << os0.excess_tv << ", OS2 " << os2.overshoot << " / " << os2.excess_tv
-                << ", Godunov " << god.overshoot << " / " << god.excess_tv);
+    INFO("N = " << n << ": overshoot / excess TV: LW0 " << lw0.overshoot << " / " << lw0.excess_tv << ", LW1 "
+                << lw1.overshoot << " / " << lw1.excess_tv << ", OS0 " << os0.overshoot << " / " << os0.excess_tv
+                << ", OS2 " << os2.overshoot << " / " << os2.excess_tv << ", Godunov " << god.overshoot << " / "
+                << god.excess_tv);
     CHECK(lw0.overshoot > 0.15);
     CHECK(lw0.excess_tv > 0.4);
     CHECK(lw1.overshoot < 0.05);
@@ -197,17 +198,17 @@ TEST_CASE("Sod without artificial viscosity: Lax-Wendroff and operator split ove
   }
 }
 
-TEST_CASE("Strong shock, pressure ratio 1e5 (Toro's test 3): bare Lax-Wendroff dies at once, "
-          "Lapidus viscosity only on coarse grids, operator split and Godunov converge",
-          "[stability][grid][strong-shock]") {
+TEST_CASE(
+    "Strong shock, pressure ratio 1e5 (Toro's test 3): bare Lax-Wendroff dies at once, "
+    "Lapidus viscosity only on coarse grids, operator split and Godunov converge",
+    "[stability][grid][strong-shock]") {
   // Left (1, 0, 1000), right (1, 0, 0.01), t = 0.012 (Toro 2009, table 4.1, test 3).
   const Primitive L{1, 0, 1000}, R{1, 0, 0.01};
   const ExactRiemann rs(L, R, gamma_);
   const double t = 0.012;
   auto state = [&](Index n) { return riemann_state(L, R, 0, Grid{-0.5, 0.5, n}, gamma_); };
   auto l1 = [&](const State& f) {
-    return sph::analytic::riemann_l1(f.centres(), f.density(), f.velocity(), f.pressure(), rs, t, 0,
-                                     -0.4, 0.4);
+    return sph::analytic::riemann_l1(f.centres(), f.density(), f.velocity(), f.pressure(), rs, t, 0, -0.4, 0.4);
   };
   SECTION("bare Lax-Wendroff: negative density at the interface within 20 steps, at any N") {
     for (Index n : {200, 800}) {
@@ -232,8 +233,8 @@ TEST_CASE("Strong shock, pressure ratio 1e5 (Toro's test 3): bare Lax-Wendroff d
     const auto g400 = l1(run_to(Godunov(state(400)), t));
     const auto g800 = l1(run_to(Godunov(state(800)), t));
     const auto os0_800 = l1(run_to(OperatorSplit(state(800), {}, {}, 0.0), t));
-    INFO("L1 rho: OS " << os400.rho << " -> " << os800.rho << ", Godunov " << g400.rho << " -> "
-                       << g800.rho << ", OS without viscosity " << os0_800.rho);
+    INFO("L1 rho: OS " << os400.rho << " -> " << os800.rho << ", Godunov " << g400.rho << " -> " << g800.rho
+                       << ", OS without viscosity " << os0_800.rho);
     // The density peak is 5.99 high and 1.5 % of the domain wide: first order at best.
     CHECK(os800.rho < 0.03);
     CHECK(g800.rho < 0.035);

@@ -19,9 +19,9 @@
 #include <cstddef>
 #include <vector>
 
+#include "problems/shock_tube.hpp"
 #include "sph/reference/analytic/l1.hpp"
 #include "sph/reference/analytic/riemann.hpp"
-#include "problems/shock_tube.hpp"
 
 using namespace sph;
 
@@ -36,7 +36,7 @@ struct ShockMeasures {
   double closest;           ///< min over id-adjacent pairs in the window of spacing / (m / rho_exact)
   double noise;             ///< RMS(v - u*) / u* on the post-shock plateau
   double l1_v;
-  std::size_t plateau;      ///< particles on the plateau
+  std::size_t plateau;  ///< particles on the plateau
 };
 
 ShockMeasures sod_measures(const Physics& ph, std::size_t n, double t) {
@@ -91,9 +91,10 @@ ShockMeasures sod_measures(const Physics& ph, std::size_t n, double t) {
 
 }  // namespace
 
-TEST_CASE("SPH Sod without artificial viscosity: particles interpenetrate at the shock and the "
-          "post-shock velocity is noisy, and with viscosity neither",
-          "[stability][sph][sod][viscosity]") {
+TEST_CASE(
+    "SPH Sod without artificial viscosity: particles interpenetrate at the shock and the "
+    "post-shock velocity is noisy, and with viscosity neither",
+    "[stability][sph][sod][viscosity]") {
   // Stated sizes, N = 432 and 864 in the tube, t = 0.2 (measured: closest approach 0.30, 0.23
   // without viscosity, 0.74, 0.64 with; noise 46 %, 53 % without, 0.3 %, 0.03 % with):
   //   no viscosity:  closest approach < 0.4 of the local spacing, RMS(v - u*) > 20 % of u*
@@ -104,9 +105,9 @@ TEST_CASE("SPH Sod without artificial viscosity: particles interpenetrate at the
     const auto bare = sod_measures(inviscid, n, 0.2);
     const auto av = sod_measures(viscous, n, 0.2);
     INFO("N = " << n << ": closest approach " << bare.closest << " -> " << av.closest << ", crossed pairs "
-                << bare.crossed_fraction << " -> " << av.crossed_fraction
-                << ", noise " << bare.noise << " -> " << av.noise << " (plateau " << bare.plateau << " / "
-                << av.plateau << " particles), L1(v) " << bare.l1_v << " -> " << av.l1_v);
+                << bare.crossed_fraction << " -> " << av.crossed_fraction << ", noise " << bare.noise << " -> "
+                << av.noise << " (plateau " << bare.plateau << " / " << av.plateau << " particles), L1(v) " << bare.l1_v
+                << " -> " << av.l1_v);
     CHECK(bare.closest < 0.4);
     CHECK(bare.noise > 0.2);
     CHECK(av.closest > 0.55);
@@ -138,8 +139,7 @@ TEST_CASE("SPH survives the strong shock of Toro's test 3 and converges at first
     REQUIRE_NOTHROW(sim.advance_to(t));
     const auto& p = sim.particles();
     const auto e = analytic::riemann_l1(p.x.row(0), p.rho, p.v.row(0), p.p, exact, t, 0.0, -0.4, 0.4);
-    INFO("N = " << n << ": L1 rho " << e.rho << ", v " << e.v << ", p " << e.p << ", " << sim.state().step
-                << " steps");
+    INFO("N = " << n << ": L1 rho " << e.rho << ", v " << e.v << ", p " << e.p << ", " << sim.state().step << " steps");
     CHECK(std::isfinite(e.rho));
     l1.push_back(e.rho);
   }

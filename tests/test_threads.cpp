@@ -25,12 +25,15 @@ bool bit_identical(const P& a, const P& b) {
   bool same = a.size() == b.size();
   P::zip_fields(
       [&](std::string_view name, const auto& fa, const auto& fb) {
-        if constexpr (requires { fa.data(); fa.size(); }) {
-          const bool eq = fa.size() == fb.size() &&
-                          std::memcmp(fa.data(), fb.data(), sizeof(*fa.data()) * static_cast<std::size_t>(fa.size())) == 0;
-          if (!eq) UNSCOPED_INFO("field " << name << " differs");
-          same = same && eq;
-        }
+    if constexpr (requires {
+                    fa.data();
+                    fa.size();
+                  }) {
+      const bool eq = fa.size() == fb.size() &&
+                      std::memcmp(fa.data(), fb.data(), sizeof(*fa.data()) * static_cast<std::size_t>(fa.size())) == 0;
+      if (!eq) UNSCOPED_INFO("field " << name << " differs");
+      same = same && eq;
+    }
       },
       a, b);
   return same;
@@ -56,7 +59,8 @@ P disordered(std::size_t n, unsigned seed) {
 }
 
 template <class Sc>
-typename Sc::Particles run(int threads, const typename Sc::Particles& p0, const Scheme& sc, int steps, RunState& state) {
+typename Sc::Particles run(int threads, const typename Sc::Particles& p0, const Scheme& sc, int steps,
+                           RunState& state) {
 #ifdef _OPENMP
   omp_set_num_threads(threads);
 #else
@@ -92,15 +96,19 @@ TEST_CASE("1 and 2 threads give bit-identical runs") {
   const int saved = omp_get_max_threads();
 #endif
   SECTION("3-D, octree, Morris-Monaghan switch, conductivity, XSPH") {
-    constexpr Scheme sc{.physics = {.viscosity_switch = ViscositySwitch::morris_monaghan}, .conductivity = true, .xsph = true};
+    constexpr Scheme sc{.physics = {.viscosity_switch = ViscositySwitch::morris_monaghan},
+                        .conductivity = true,
+                        .xsph = true};
     check_threads<3, CubicSpline, sc>(5000, 1);
   }
   SECTION("2-D, octree, Cullen-Dehnen switch, asymmetric energy, Wendland C4") {
-    constexpr Scheme sc{.physics = {.viscosity_switch = ViscositySwitch::cullen_dehnen, .energy = EnergyForm::asymmetric}};
+    constexpr Scheme sc{
+        .physics = {.viscosity_switch = ViscositySwitch::cullen_dehnen, .energy = EnergyForm::asymmetric}};
     check_threads<2, WendlandC4, sc>(4500, 2);
   }
   SECTION("1-D, continuity density, Balsara switch") {
-    constexpr Scheme sc{.physics = {.density = DensityMethod::continuity, .viscosity_switch = ViscositySwitch::balsara}};
+    constexpr Scheme sc{
+        .physics = {.density = DensityMethod::continuity, .viscosity_switch = ViscositySwitch::balsara}};
     check_threads<1, CubicSpline, sc>(4200, 3);
   }
 #ifdef _OPENMP

@@ -122,13 +122,13 @@ void check_traversal(const sph::Box<D>& box, std::size_t n, std::size_t bucket, 
         nodes, box, qlo, qhi, r,
         [&](const sph::TreeNode<D>& nd, const sph::Vec<D>& s) { return gap2<D>(nd, s, qlo, qhi) <= r * r; },
         [&](const sph::TreeNode<D>& nd, const sph::Vec<D>& s) {
-          std::array<long long, D> k{};
-          for (int d = 0; d < D; ++d) k[d] = std::llround(s[d] / L[d]);
-          for (int d = 0; d < D; ++d) REQUIRE(s[d] == double(k[d]) * L[d]);
-          if (!(s == last_s)) order.emplace_back();
-          last_s = s;
-          order.back().push_back(nd.first);
-          got.push_back({nd.first, k});
+      std::array<long long, D> k{};
+      for (int d = 0; d < D; ++d) k[d] = std::llround(s[d] / L[d]);
+      for (int d = 0; d < D; ++d) REQUIRE(s[d] == double(k[d]) * L[d]);
+      if (!(s == last_s)) order.emplace_back();
+      last_s = s;
+      order.back().push_back(nd.first);
+      got.push_back({nd.first, k});
         });
     const long long kmax = static_cast<long long>(std::ceil(r / L.minCoeff())) + 2;
     auto expect = brute_force_visits<D>(nodes, box, qlo, qhi, r, kmax);

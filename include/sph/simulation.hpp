@@ -93,9 +93,7 @@ class Simulation {
   void evaluate(S dt, bool initial, bool first_of_step = false);
 
   /// The rates a kick advances besides v and u under this run's choices.
-  KickRates rates() const {
-    return {prm_.physics.rates_alpha(), prm_.physics.density == DensityMethod::continuity};
-  }
+  KickRates rates() const { return {prm_.physics.rates_alpha(), prm_.physics.density == DensityMethod::continuity}; }
   bool cullen_dehnen() const { return prm_.physics.active_switch() == ViscositySwitch::cullen_dehnen; }
 
   void density_pass(bool initial, S predict_dt);
@@ -136,8 +134,10 @@ Simulation<Scene>::Simulation(P particles, Parameters<Scene> prm, Box<D, S> box)
   validate_setup();
   const SerialBelow serial(p_.size());
   if constexpr (F.alpha)
-    std::fill(p_.alpha.begin(), p_.alpha.end(), prm_.physics.evolves_alpha() ? prm_.switches.alpha_initial
-                                        : prm_.physics.viscosity ? prm_.force.viscosity.alpha : S(0));
+    std::fill(p_.alpha.begin(), p_.alpha.end(),
+              prm_.physics.evolves_alpha() ? prm_.switches.alpha_initial
+              : prm_.physics.viscosity     ? prm_.force.viscosity.alpha
+                                           : S(0));
   if constexpr (F.alpha_rate) std::fill(p_.dalpha.begin(), p_.dalpha.end(), S(0));
   if constexpr (F.velocity_gradients) {
     std::fill(p_.divv.begin(), p_.divv.end(), S(0));
@@ -200,9 +200,8 @@ void Simulation<Scene>::validate_setup() {
     }
     if constexpr (F.energy)
       if (!(p_.u[i] > S(0)))
-        throw InputError(message("Simulation: particle ", i, " (id ", p_.id[i], ") field 'u' is ", p_.u[i],
-                                 ": the ", Scene::Eos::name,
-                                 " EOS needs u > 0 (give a cold medium a small positive u)"));
+        throw InputError(message("Simulation: particle ", i, " (id ", p_.id[i], ") field 'u' is ", p_.u[i], ": the ",
+                                 Scene::Eos::name, " EOS needs u > 0 (give a cold medium a small positive u)"));
   }
 }
 
@@ -330,8 +329,8 @@ void Simulation<Scene>::update_switches(S dt, bool initial) {
   if constexpr (F.alpha && F.velocity_gradients) {
     if (cullen_dehnen() && !initial)
       for (std::size_t i = 0; i < p_.size(); ++i)
-        p_.alpha[i] = cullen_dehnen_alpha(alpha_prev_[i], p_.divv[i], divv_prev_[i], p_.curlv[i], p_.cs[i],
-                                          p_.h[i], Kernel::support * p_.h[i], dt, prm_.force.viscosity.alpha,
+        p_.alpha[i] = cullen_dehnen_alpha(alpha_prev_[i], p_.divv[i], divv_prev_[i], p_.curlv[i], p_.cs[i], p_.h[i],
+                                          Kernel::support * p_.h[i], dt, prm_.force.viscosity.alpha,
                                           prm_.switches.sigma);
   }
   (void)dt;

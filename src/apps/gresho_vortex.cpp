@@ -20,9 +20,9 @@
 #include <string>
 
 #include "common/hydro_run.hpp"
+#include "problems/gresho.hpp"
 #include "sph/ics/glass.hpp"
 #include "sph/ics/lattice.hpp"
-#include "problems/gresho.hpp"
 
 namespace {
 
@@ -47,7 +47,8 @@ int run(const HydroFlags& f, const GreshoFlags& gf) {
   box.periodic = {true, true};
   const Vec<2, S> centre(S(0.5), S(0.5));
 
-  std::map<std::string, std::string> params{{"Flags:--n", std::to_string(gf.n)}, {"Flags:--ics", gf.ics},
+  std::map<std::string, std::string> params{{"Flags:--n", std::to_string(gf.n)},
+                                            {"Flags:--ics", gf.ics},
                                             {"Run:t_end", message(t_end)}};
   if (gf.ics == "glass") params["Flags:--seed"] = std::to_string(gf.seed);
   io::SnapshotInfo info = snapshot_info<Scene>(program, f, std::move(params));
@@ -102,8 +103,9 @@ int run(const HydroFlags& f, const GreshoFlags& gf) {
   info.params["Gresho:Py_initial"] = message(P0[1]);
   const std::size_t N = sim->particles().size();
   print_scene<Scene>(program.c_str(), f, N);
-  if (restarted) std::printf("restart: from '%s' at t = %g, step %lld\n", f.restart.c_str(), sim->state().time,
-                             static_cast<long long>(sim->state().step));
+  if (restarted)
+    std::printf("restart: from '%s' at t = %g, step %lld\n", f.restart.c_str(), sim->state().time,
+                static_cast<long long>(sim->state().step));
 
   const long long step0 = sim->state().step;
   const auto run0 = std::chrono::steady_clock::now();
@@ -188,9 +190,9 @@ int main(int argc, char** argv) {
   set_threads(f);
   try {
     return with_kernel(f, [&]<template <int, class> class K>(KernelTag<K>) {
-          using Scene = programs::ProgramScene<2, K>;
-          return run<Scene>(f, gf);
-        });
+      using Scene = programs::ProgramScene<2, K>;
+      return run<Scene>(f, gf);
+    });
   } catch (const InstabilityError& e) {
     std::fprintf(stderr, "%s: unstable: %s\n", program.c_str(), e.what());
     return 3;

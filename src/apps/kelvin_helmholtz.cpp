@@ -62,9 +62,12 @@ int run(const HydroFlags& f, const KhFlags& kf) {
   box.periodic = {true, true};
 
   std::map<std::string, std::string> params{{"Flags:--n", std::to_string(kf.n)},
-                                            {"KH:rho1", message(setup.rho1)}, {"KH:rho2", message(setup.rho2)},
-                                            {"KH:U1", message(setup.U1)},     {"KH:U2", message(setup.U2)},
-                                            {"KH:L", message(setup.L)},       {"KH:P0", message(setup.P0)},
+                                            {"KH:rho1", message(setup.rho1)},
+                                            {"KH:rho2", message(setup.rho2)},
+                                            {"KH:U1", message(setup.U1)},
+                                            {"KH:U2", message(setup.U2)},
+                                            {"KH:L", message(setup.L)},
+                                            {"KH:P0", message(setup.P0)},
                                             {"KH:amplitude", message(setup.amplitude)},
                                             {"KH:wavelength", message(setup.wavelength)},
                                             {"Run:t_end", message(t_end)}};
@@ -193,9 +196,9 @@ int main(int argc, char** argv) {
   set_threads(f);
   try {
     return with_kernel(f, [&]<template <int, class> class K>(KernelTag<K>) {
-          using Scene = programs::ProgramScene<2, K>;
-          return run<Scene>(f, kf);
-        });
+      using Scene = programs::ProgramScene<2, K>;
+      return run<Scene>(f, kf);
+    });
   } catch (const InstabilityError& e) {
     std::fprintf(stderr, "%s: unstable: %s\n", program.c_str(), e.what());
     return 3;

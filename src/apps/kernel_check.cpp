@@ -18,8 +18,8 @@ bool check() {
     s += surface * std::pow(r, K::dim - 1) * K::W(r, 1.0) * dr;
   }
   const bool ok = std::abs(s - 1) < 1e-6;
-  std::printf("%-12s D=%d  support=%.0fh  integral W dV = %.9f  W(0) = %.6f  %s\n", K::name, K::dim, R, s,
-              K::W(0, 1.0), ok ? "ok" : "WRONG");
+  std::printf("%-12s D=%d  support=%.0fh  integral W dV = %.9f  W(0) = %.6f  %s\n", K::name, K::dim, R, s, K::W(0, 1.0),
+              ok ? "ok" : "WRONG");
   return ok;
 }
 

@@ -25,10 +25,10 @@
 #include <string>
 
 #include "common/hydro_run.hpp"
-#include "sph/reference/analytic/sedov.hpp"
+#include "problems/sedov.hpp"
 #include "sph/ics/glass.hpp"
 #include "sph/ics/lattice.hpp"
-#include "problems/sedov.hpp"
+#include "sph/reference/analytic/sedov.hpp"
 
 namespace {
 
@@ -83,13 +83,10 @@ int run(const HydroFlags& f, const SedovFlags& sf) {
   const Parameters<Scene> prm = make_parameters<Scene>(f, Physics{.energy = EnergyForm::asymmetric});
   const analytic::SedovTaylor exact(D, f.gamma, setup.E, setup.rho0);
 
-  std::map<std::string, std::string> params{{"Flags:--dim", std::to_string(D)},
-                                            {"Flags:--n", std::to_string(sf.per_side())},
-                                            {"Flags:--ics", sf.ics},
-                                            {"Sedov:E", message(setup.E)},
-                                            {"Sedov:rho0", message(setup.rho0)},
-                                            {"Sedov:p0", message(setup.p0)},
-                                            {"Run:t_end", message(t_end)}};
+  std::map<std::string, std::string> params{
+      {"Flags:--dim", std::to_string(D)}, {"Flags:--n", std::to_string(sf.per_side())}, {"Flags:--ics", sf.ics},
+      {"Sedov:E", message(setup.E)},      {"Sedov:rho0", message(setup.rho0)},          {"Sedov:p0", message(setup.p0)},
+      {"Run:t_end", message(t_end)}};
   if (sf.ics == "glass") params["Flags:--seed"] = std::to_string(sf.seed);
   const io::SnapshotInfo info = snapshot_info<Scene>(program, f, std::move(params));
 
@@ -109,8 +106,9 @@ int run(const HydroFlags& f, const SedovFlags& sf) {
   }
   const std::size_t N = sim->particles().size();
   print_scene<Scene>(program.c_str(), f, N);
-  if (restarted) std::printf("restart: from '%s' at t = %g, step %lld\n", f.restart.c_str(), sim->state().time,
-                             static_cast<long long>(sim->state().step));
+  if (restarted)
+    std::printf("restart: from '%s' at t = %g, step %lld\n", f.restart.c_str(), sim->state().time,
+                static_cast<long long>(sim->state().step));
   // The conserved total: E + u0 M exactly at the start (mass = rho0 V).
   const double volume = 1.0, u0 = setup.p0 / ((f.gamma - 1) * setup.rho0);
   const double E_expected = setup.E + u0 * setup.rho0 * volume;
@@ -197,9 +195,9 @@ int run_dim(const HydroFlags& f, const SedovFlags& sf) {
   // particle next to a hot one below u = 0 (its neighbour's pressure enters its du/dt), which
   // the cold ambient gas of the blast does within a few steps.
   return with_kernel(f, [&]<template <int, class> class K>(KernelTag<K>) {
-        using Scene = programs::ProgramScene<D, K>;
-        return run<Scene>(f, sf);
-      });
+    using Scene = programs::ProgramScene<D, K>;
+    return run<Scene>(f, sf);
+  });
 }
 
 }  // namespace

@@ -45,9 +45,10 @@ sph::grid::State run(Scheme scheme, double t_end, long long* steps, double* cfl)
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"Shock tube on a 1-D grid (Lax-Wendroff, operator split, MUSCL-Hancock Godunov) "
-               "against the exact Riemann solution",
-               "shock_tube_grid"};
+  CLI::App app{
+      "Shock tube on a 1-D grid (Lax-Wendroff, operator split, MUSCL-Hancock Godunov) "
+      "against the exact Riemann solution",
+      "shock_tube_grid"};
   std::string scheme_name = "godunov", left_text = "1,0,1", right_text = "0.125,0,0.1";
   std::string flux_name = "hllc", limiter_name = "van-leer", boundary_name = "transmissive";
   std::string profile_path;
@@ -87,8 +88,7 @@ int main(int argc, char** argv) {
   if (!(t_end > 0) || !std::isfinite(t_end)) return fail("--t-end", "must be > 0");
   if (!(gamma > 1) || !std::isfinite(gamma)) return fail("--gamma", "must be > 1");
   if (!(fixed_dt >= 0) || !std::isfinite(fixed_dt)) return fail("--dt", "must be > 0");
-  if (app.count("--cfl") && fixed_dt == 0 && !(cfl > 0 && cfl < 1))
-    return fail("--cfl", "must satisfy 0 < cfl < 1");
+  if (app.count("--cfl") && fixed_dt == 0 && !(cfl > 0 && cfl < 1)) return fail("--cfl", "must satisfy 0 < cfl < 1");
   if (viscosity && (!(*viscosity >= 0) || !std::isfinite(*viscosity)))
     return fail("--viscosity", "must be finite and >= 0");
   if (viscosity && scheme_name == "godunov")
@@ -126,9 +126,9 @@ int main(int argc, char** argv) {
       nu = viscosity.value_or(OperatorSplit::default_viscosity);
       final_state = run(OperatorSplit(initial, bc, control, nu), t_end, &steps, &cfl_used);
     } else {
-      final_state = run(Godunov(initial, bc, control, riemann_flux_from_string(flux_name),
-                                limiter_from_string(limiter_name)),
-                        t_end, &steps, &cfl_used);
+      final_state =
+          run(Godunov(initial, bc, control, riemann_flux_from_string(flux_name), limiter_from_string(limiter_name)),
+              t_end, &steps, &cfl_used);
     }
   } catch (const sph::InstabilityError& e) {
     std::fprintf(stderr, "shock_tube_grid: unstable: %s\n", e.what());
@@ -143,8 +143,9 @@ int main(int argc, char** argv) {
   const auto x = final_state.centres();
   const auto rho = final_state.density(), v = final_state.velocity(), p = final_state.pressure();
   if (b == Boundary::reflective)
-    std::fprintf(stderr, "shock_tube_grid: note: reflective ends; the exact solution holds only "
-                         "until the first wave reaches a wall\n");
+    std::fprintf(stderr,
+                 "shock_tube_grid: note: reflective ends; the exact solution holds only "
+                 "until the first wave reaches a wall\n");
   const auto e = sph::analytic::riemann_l1(x, rho, v, p, exact, t_end, x0, window_lo, window_hi);
 
   if (!profile_path.empty()) {
@@ -154,19 +155,18 @@ int main(int argc, char** argv) {
     out.precision(10);
     for (std::size_t i = 0; i < x.size(); ++i) {
       const auto s = exact.at(x[i], t_end, x0);
-      out << x[i] << ' ' << rho[i] << ' ' << v[i] << ' ' << p[i] << ' ' << s.rho << ' ' << s.v << ' '
-          << s.p << '\n';
+      out << x[i] << ' ' << rho[i] << ' ' << v[i] << ' ' << p[i] << ' ' << s.rho << ' ' << s.v << ' ' << s.p << '\n';
     }
   }
 
-  std::printf("scheme %s, %lld cells, t = %g, %lld steps, %.3g s\n", scheme_name.c_str(), cells, t_end,
-              steps, wall);
+  std::printf("scheme %s, %lld cells, t = %g, %lld steps, %.3g s\n", scheme_name.c_str(), cells, t_end, steps, wall);
   std::printf("  L1 over %g <= x <= %g (%zu cells)\n", window_lo, window_hi, e.n);
   std::printf("  %-4s %12.5e\n  %-4s %12.5e\n  %-4s %12.5e\n", "rho", e.rho, "v", e.v, "p", e.p);
-  std::printf("{\"scheme\": \"%s\", \"n\": %lld, \"t\": %.17g, \"L1_rho\": %.6e, \"L1_v\": %.6e, "
-              "\"L1_p\": %.6e, \"wall_s\": %.6g, \"steps\": %lld, \"cfl\": %g, \"dt\": %g, "
-              "\"viscosity\": %g, \"gamma\": %g, \"flux\": \"%s\", \"limiter\": \"%s\"}\n",
-              scheme_name.c_str(), cells, t_end, e.rho, e.v, e.p, wall, steps, cfl_used, fixed_dt, nu, gamma,
-              scheme_name == "godunov" ? flux_name.c_str() : "", scheme_name == "godunov" ? limiter_name.c_str() : "");
+  std::printf(
+      "{\"scheme\": \"%s\", \"n\": %lld, \"t\": %.17g, \"L1_rho\": %.6e, \"L1_v\": %.6e, "
+      "\"L1_p\": %.6e, \"wall_s\": %.6g, \"steps\": %lld, \"cfl\": %g, \"dt\": %g, "
+      "\"viscosity\": %g, \"gamma\": %g, \"flux\": \"%s\", \"limiter\": \"%s\"}\n",
+      scheme_name.c_str(), cells, t_end, e.rho, e.v, e.p, wall, steps, cfl_used, fixed_dt, nu, gamma,
+      scheme_name == "godunov" ? flux_name.c_str() : "", scheme_name == "godunov" ? limiter_name.c_str() : "");
   return 0;
 }

@@ -29,12 +29,12 @@
 #include <string>
 
 #include "common/hydro_run.hpp"
-#include "sph/reference/analytic/l1.hpp"
 #include "problems/planner.hpp"
-#include "sph/reference/analytic/riemann.hpp"
+#include "problems/shock_tube.hpp"
 #include "problems/sod_accuracy_table.hpp"
 #include "problems/sod_charted_methods.hpp"
-#include "problems/shock_tube.hpp"
+#include "sph/reference/analytic/l1.hpp"
+#include "sph/reference/analytic/riemann.hpp"
 
 namespace {
 
@@ -76,8 +76,9 @@ std::optional<FlagError> plan_particles(HydroFlags& f, TubeFlags& tf, bool eta_g
   auto same = [](const Primitive& a, const Primitive& b) { return a.rho == b.rho && a.v == b.v && a.p == b.p; };
   if (tf.dim != 1 || !same(tf.left, scenes::sod_left) || !same(tf.right, scenes::sod_right) ||
       f.gamma != scenes::sod_gamma || *f.t_end != 0.2)
-    return FlagError{"--target-l1", "the accuracy table is Sod's problem in 1-D at t = 0.2 (no --dim, --left, "
-                                    "--right, --gamma or --t-end other than Sod's)"};
+    return FlagError{"--target-l1",
+                     "the accuracy table is Sod's problem in 1-D at t = 0.2 (no --dim, --left, "
+                     "--right, --gamma or --t-end other than Sod's)"};
   const analytic::ChartedSphMethod* m = nullptr;
   for (const auto& c : charted_methods)
     if (f.kernel == c.kernel && f.viscosity == c.viscosity && f.conductivity == c.conductivity) m = &c;
@@ -86,15 +87,15 @@ std::optional<FlagError> plan_particles(HydroFlags& f, TubeFlags& tf, bool eta_g
     known += message(known.empty() ? "" : "; ", "--kernel ", c.kernel, " --viscosity ", c.viscosity,
                      c.conductivity > 0 ? " --conductivity" : "");
   if (!m || f.xsph != 1.0 || f.cfl != 0.3)
-    return FlagError{"--target-l1", message("the accuracy table has no data for --kernel ", f.kernel, " --viscosity ",
-                                            f.viscosity, " --conductivity ", num(f.conductivity), " --xsph ",
-                                            num(f.xsph), " --cfl ", num(f.cfl), "; it has (with --xsph 1 --cfl 0.3): ",
-                                            known)};
+    return FlagError{"--target-l1",
+                     message("the accuracy table has no data for --kernel ", f.kernel, " --viscosity ", f.viscosity,
+                             " --conductivity ", num(f.conductivity), " --xsph ", num(f.xsph), " --cfl ", num(f.cfl),
+                             "; it has (with --xsph 1 --cfl 0.3): ", known)};
   if (eta_given && f.eta && *f.eta != m->eta)
     return FlagError{"--target-l1", message(m->method, " was measured at --eta ", num(m->eta), ", not ", num(*f.eta),
                                             ": leave --eta out")};
   f.eta = m->eta;
-  const auto norm = tf.target_norm == "v" ? analytic::ErrorNorm::v
+  const auto norm = tf.target_norm == "v"   ? analytic::ErrorNorm::v
                     : tf.target_norm == "p" ? analytic::ErrorNorm::p
                                             : analytic::ErrorNorm::rho;
   try {
@@ -150,13 +151,13 @@ int run(const HydroFlags& f, const TubeFlags& tf, Parameters<Scene> prm) {
     }
   }();
 
-  const io::SnapshotInfo info = snapshot_info<Scene>(
-      program, f,
-      {{"Flags:--dim", std::to_string(D)},
-       {"Flags:--particles", std::to_string(tf.particles)},
-       {"Flags:--left", message(tf.left.rho, ",", tf.left.v, ",", tf.left.p)},
-       {"Flags:--right", message(tf.right.rho, ",", tf.right.v, ",", tf.right.p)},
-       {"Run:t_end", message(t_end)}});
+  const io::SnapshotInfo info =
+      snapshot_info<Scene>(program, f,
+                           {{"Flags:--dim", std::to_string(D)},
+                            {"Flags:--particles", std::to_string(tf.particles)},
+                            {"Flags:--left", message(tf.left.rho, ",", tf.left.v, ",", tf.left.p)},
+                            {"Flags:--right", message(tf.right.rho, ",", tf.right.v, ",", tf.right.p)},
+                            {"Run:t_end", message(t_end)}});
 
   std::optional<Simulation<Scene>> sim;
   const bool restarted = !f.restart.empty();
@@ -172,10 +173,11 @@ int run(const HydroFlags& f, const TubeFlags& tf, Parameters<Scene> prm) {
   std::printf("Riemann problem (rho, v, p): left (%g, %g, %g) | right (%g, %g, %g), gamma = %g, t-end = %g\n",
               tf.left.rho, tf.left.v, tf.left.p, tf.right.rho, tf.right.v, tf.right.p, f.gamma, t_end);
   if (tf.plan)
-    std::printf("planner: %s reaches L1_%s <= %g with %zu particles (predicted L1 %.3g%s; accuracy table of "
-                "bench/accuracy_vs_speed)\n",
-                tf.plan->method.c_str(), tf.target_norm.c_str(), *tf.target_l1, tf.plan->n, tf.plan->predicted_l1,
-                tf.plan->extrapolated ? ", extrapolated beyond the finest measurement" : "");
+    std::printf(
+        "planner: %s reaches L1_%s <= %g with %zu particles (predicted L1 %.3g%s; accuracy table of "
+        "bench/accuracy_vs_speed)\n",
+        tf.plan->method.c_str(), tf.target_norm.c_str(), *tf.target_l1, tf.plan->n, tf.plan->predicted_l1,
+        tf.plan->extrapolated ? ", extrapolated beyond the finest measurement" : "");
   std::printf("tube: %zu particles in [-0.5, 0.5], %zu with the end buffers\n", tube.n_tube, sim->particles().size());
   print_scene<Scene>(program.c_str(), f, sim->particles().size());
   if (restarted)
@@ -245,7 +247,9 @@ int main(int argc, char** argv) {
   // The flags' defaults are the tuned settings of scenes::ShockTubeDefaults.
   const std::string def_kernel = Def::Scene::Kernel::name;
   f.kernel = def_kernel == "cubic-spline" ? "cubic" : def_kernel;
-  f.viscosity = !Def::physics.viscosity ? "off" : Def::physics.viscosity_switch == ViscositySwitch::none ? "monaghan" : "switch";
+  f.viscosity = !Def::physics.viscosity                                  ? "off"
+                : Def::physics.viscosity_switch == ViscositySwitch::none ? "monaghan"
+                                                                         : "switch";
   f.conductivity = double(Def::parameters(scenes::sod_gamma).force.conductivity.alpha_u);
   f.xsph = Def::xsph_epsilon;
   f.gamma = scenes::sod_gamma;
@@ -255,8 +259,9 @@ int main(int argc, char** argv) {
   app.get_option("--eta")->description(
       "h = eta (m/rho)^(1/D) (default: 1.0 cubic, 1.1 gaussian, 1.7 wendland-c2 and wendland-c4)");
   app.get_option("--viscosity")
-      ->description("artificial viscosity: off | monaghan (alpha = 1, beta = 2) | switch (Morris & Monaghan 1997) | balsara | "
-                   "morris-monaghan | cullen-dehnen");
+      ->description(
+          "artificial viscosity: off | monaghan (alpha = 1, beta = 2) | switch (Morris & Monaghan 1997) | balsara | "
+          "morris-monaghan | cullen-dehnen");
   app.add_option("--dim", tf.dim, "dimension: 1 or 3")->check(CLI::IsMember({1, 3}))->capture_default_str();
   app.add_option("--particles", tf.particles, "particles in the tube x in [-0.5, 0.5]")->capture_default_str();
   app.add_option("--left", tf.left_text, "left state RHO,V,P (default Sod: 1,0,1)");

@@ -35,11 +35,11 @@
 #include <numbers>
 #include <vector>
 
+#include "problems/shear_layer_stability.hpp"
 #include "sph/core/box.hpp"
 #include "sph/core/errors.hpp"
 #include "sph/core/types.hpp"
 #include "sph/ics/equal_mass.hpp"
-#include "problems/shear_layer_stability.hpp"
 
 namespace sph::scenes {
 
@@ -99,9 +99,7 @@ struct KelvinHelmholtzSetup {
     s.rho = [=](double y) {
       return y < 0.25 ? r1 - qr * std::exp((y - 0.25) / l) : r2 + qr * std::exp((0.25 - y) / l);
     };
-    s.U = [=](double y) {
-      return y < 0.25 ? u1 - qu * std::exp((y - 0.25) / l) : u2 + qu * std::exp((0.25 - y) / l);
-    };
+    s.U = [=](double y) { return y < 0.25 ? u1 - qu * std::exp((y - 0.25) / l) : u2 + qu * std::exp((0.25 - y) / l); };
     s.dU = [=](double y) { return -qu / l * std::exp(-std::abs(y - 0.25) / l); };
     s.P0 = P0;
     s.gamma = gamma;
@@ -143,7 +141,8 @@ KelvinHelmholtz<Scene> kelvin_helmholtz(const KelvinHelmholtzSetup& set, int n, 
   if (!(eta > 0)) throw InputError(message("kelvin_helmholtz: eta = ", eta));
   KelvinHelmholtz<Scene> kh;
   kh.box.periodic = {true, true};
-  const auto lay = ics::equal_mass_layers<2, S>(kh.box, 1, [&](double y) { return set.density(y); }, n, set.rho1);
+  const auto lay = ics::equal_mass_layers<2, S>(
+      kh.box, 1, [&](double y) { return set.density(y); }, n, set.rho1);
   kh.mass = lay.mass;
   kh.layers = lay.layer_y.size();
   auto& p = kh.particles;

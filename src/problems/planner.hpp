@@ -38,7 +38,9 @@ enum class ErrorNorm { rho, v, p };
 inline double error_of(const Measurement& m, ErrorNorm q) {
   return q == ErrorNorm::rho ? m.l1_rho : q == ErrorNorm::v ? m.l1_v : m.l1_p;
 }
-inline const char* to_string(ErrorNorm q) { return q == ErrorNorm::rho ? "L1_rho" : q == ErrorNorm::v ? "L1_v" : "L1_p"; }
+inline const char* to_string(ErrorNorm q) {
+  return q == ErrorNorm::rho ? "L1_rho" : q == ErrorNorm::v ? "L1_v" : "L1_p";
+}
 
 /// What the planner proposes.
 struct Plan {
@@ -84,8 +86,8 @@ inline std::vector<Measurement> read_accuracy_table(const std::string& path) {
         if (used != f[col[k]].size() || !std::isfinite(v) || !(v > 0)) throw std::invalid_argument("");
         return v;
       } catch (const std::exception&) {
-        throw InputError(message("read_accuracy_table: ", path, ":", lineno, ": column '", want[k], "' = '",
-                                 f[col[k]], "' is not a positive finite number"));
+        throw InputError(message("read_accuracy_table: ", path, ":", lineno, ": column '", want[k], "' = '", f[col[k]],
+                                 "' is not a positive finite number"));
       }
     };
     if (col[0] >= f.size() || f[col[0]].empty())
@@ -159,14 +161,14 @@ inline Plan plan_for(std::string_view method, double target_l1, const std::vecto
   const auto &a = s[k], &b = s[k + 1];
   const double ea = error_of(a, q), eb = error_of(b, q);
   if (!(eb < ea))
-    throw InputError(message("planner: ", method, " does not converge in ", to_string(q), " between n = ", a.n,
-                             " (", ea, ") and n = ", b.n, " (", eb, "): no resolution reaches ", target_l1));
+    throw InputError(message("planner: ", method, " does not converge in ", to_string(q), " between n = ", a.n, " (",
+                             ea, ") and n = ", b.n, " (", eb, "): no resolution reaches ", target_l1));
   const double order = -std::log(eb / ea) / std::log(double(b.n) / double(a.n));
   const double n = double(a.n) * std::pow(ea / target_l1, 1 / order);
   if (n > max_extrapolation * double(s.back().n))
-    throw InputError(message("planner: ", method, " would need n = ", std::llround(n), " for ", to_string(q), " <= ",
-                             target_l1, ", beyond ", max_extrapolation, " times the finest measurement (n = ",
-                             s.back().n, ", ", error_of(s.back(), q), ")"));
+    throw InputError(message("planner: ", method, " would need n = ", std::llround(n), " for ", to_string(q),
+                             " <= ", target_l1, ", beyond ", max_extrapolation,
+                             " times the finest measurement (n = ", s.back().n, ", ", error_of(s.back(), q), ")"));
   return predict(method, round_up(n), table, q);
 }
 

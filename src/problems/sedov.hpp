@@ -28,11 +28,11 @@
 #include <cstddef>
 #include <vector>
 
-#include "sph/reference/analytic/sedov.hpp"
 #include "sph/core/box.hpp"
 #include "sph/core/errors.hpp"
 #include "sph/core/types.hpp"
 #include "sph/kernels/cubic_spline.hpp"
+#include "sph/reference/analytic/sedov.hpp"
 
 namespace sph::scenes {
 
@@ -57,10 +57,10 @@ struct SedovBlast {
   typename Scene::Particles particles;
   Box<Scene::dim, S> box;
   Vec<Scene::dim, S> centre;
-  double total_energy = 0;     ///< E + u0 M, the conserved total
-  double mass = 0;             ///< particle mass
+  double total_energy = 0;  ///< E + u0 M, the conserved total
+  double mass = 0;          ///< particle mass
   double h_injection = 0;
-  std::size_t heated = 0;      ///< particles that got a share of E
+  std::size_t heated = 0;  ///< particles that got a share of E
 };
 
 /// Minimum-image distance of x from c in the box.
@@ -99,8 +99,7 @@ SedovBlast<Scene> sedov_blast(const VecArray<Scene::dim, typename Scene::Scalar>
   double wsum = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const auto c = static_cast<Eigen::Index>(i);
-    if (!box.contains(p.x.col(c)))
-      throw InputError(message("sedov_blast: particle ", i, " lies outside the box"));
+    if (!box.contains(p.x.col(c))) throw InputError(message("sedov_blast: particle ", i, " lies outside the box"));
     const double r = double(radius_in<D, S>(box, p.x.col(c), b.centre));
     w[i] = double(CubicSpline<D, double>::W(r, b.h_injection));
     wsum += w[i];

@@ -54,8 +54,8 @@ struct ShearLayer {
   std::function<double(double)> dU;   ///< dU/dy
   double P0 = 1;                      ///< uniform base pressure
   double gamma = 5.0 / 3.0;
-  double y_lo = -1, y_hi = 1;         ///< the state is uniform outside [y_lo, y_hi]
-  double y_match = 0;                 ///< matching point inside (y_lo, y_hi), e.g. the layer's centre
+  double y_lo = -1, y_hi = 1;  ///< the state is uniform outside [y_lo, y_hi]
+  double y_match = 0;          ///< matching point inside (y_lo, y_hi), e.g. the layer's centre
 };
 
 struct ShearMode {

@@ -24,12 +24,12 @@
 #include <cmath>
 #include <cstddef>
 
-#include "sph/reference/analytic/riemann.hpp"
+#include "engine/program_scenes.hpp"
 #include "sph/core/box.hpp"
 #include "sph/core/errors.hpp"
 #include "sph/kernels/cubic_spline.hpp"
 #include "sph/physics/eos.hpp"
-#include "engine/program_scenes.hpp"
+#include "sph/reference/analytic/riemann.hpp"
 #include "sph/scene.hpp"
 #include "sph/simulation.hpp"
 
@@ -42,9 +42,9 @@ struct ShockTube {
   using S = typename Scene::Scalar;
   typename Scene::Particles particles;
   Box<Scene::dim, S> box;
-  Primitive left, right;        ///< the states as laid down (densities m / cell volume)
-  double x_interface = 0;       ///< where the Riemann problem starts
-  std::size_t n_tube = 0;       ///< particles with -0.5 <= x < 0.5
+  Primitive left, right;                     ///< the states as laid down (densities m / cell volume)
+  double x_interface = 0;                    ///< where the Riemann problem starts
+  std::size_t n_tube = 0;                    ///< particles with -0.5 <= x < 0.5
   double buffer_left = 0, buffer_right = 0;  ///< lengths of the end buffers
 };
 
@@ -60,9 +60,9 @@ inline double fastest_signal(const Primitive& l, const Primitive& r, double gamm
 }
 
 struct ShockTubeLayout {
-  double t_clean = 0.2;   ///< the window -0.4..0.4 stays free of end effects until this time
-  double margin = 0.05;   ///< extra distance (kernel width and start-up noise)
-  double smoothing = 0;   ///< width delta of the smoothed interface (1-D; 0 = sharp)
+  double t_clean = 0.2;  ///< the window -0.4..0.4 stays free of end effects until this time
+  double margin = 0.05;  ///< extra distance (kernel width and start-up noise)
+  double smoothing = 0;  ///< width delta of the smoothed interface (1-D; 0 = sharp)
 };
 
 namespace detail {

@@ -7,12 +7,12 @@
 namespace sph {
 
 struct Fields {
-  bool energy = true;        ///< internal energy u and du/dt (off: isothermal)
-  bool xsph = false;         ///< XSPH-smoothed drift velocity
-  bool continuity = false;   ///< d rho/dt for density by the continuity equation
-  bool alpha = false;        ///< per-particle viscosity alpha (viscosity switch)
+  bool energy = true;               ///< internal energy u and du/dt (off: isothermal)
+  bool xsph = false;                ///< XSPH-smoothed drift velocity
+  bool continuity = false;          ///< d rho/dt for density by the continuity equation
+  bool alpha = false;               ///< per-particle viscosity alpha (viscosity switch)
   bool velocity_gradients = false;  ///< div v and |curl v| (Balsara / Cullen-Dehnen switches)
-  bool alpha_rate = false;   ///< d alpha/dt (Morris-Monaghan; Cullen-Dehnen sets alpha directly)
+  bool alpha_rate = false;          ///< d alpha/dt (Morris-Monaghan; Cullen-Dehnen sets alpha directly)
 
   friend constexpr bool operator==(const Fields&, const Fields&) = default;
 };

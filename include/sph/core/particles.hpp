@@ -26,24 +26,24 @@ class Particles {
   using Scalars = std::vector<S>;
 
   // --- always stored ---------------------------------------------------------------------
-  Vectors x;       ///< position
-  Vectors v;       ///< velocity
-  Vectors a;       ///< acceleration dv/dt
-  Scalars m;       ///< mass
-  Scalars h;       ///< smoothing length (support radius = Kernel::support * h)
-  Scalars rho;     ///< density
-  Scalars p;       ///< pressure (from the equation of state)
-  Scalars cs;      ///< sound speed
-  Scalars omega;   ///< grad-h correction factor Omega (1 for fixed h)
+  Vectors x;                  ///< position
+  Vectors v;                  ///< velocity
+  Vectors a;                  ///< acceleration dv/dt
+  Scalars m;                  ///< mass
+  Scalars h;                  ///< smoothing length (support radius = Kernel::support * h)
+  Scalars rho;                ///< density
+  Scalars p;                  ///< pressure (from the equation of state)
+  Scalars cs;                 ///< sound speed
+  Scalars omega;              ///< grad-h correction factor Omega (1 for fixed h)
   std::vector<long long> id;  ///< particle identifier, preserved by reordering
 
   // --- stored only when the scene asks ------------------------------------------------------
-  [[no_unique_address]] Optional<F.energy, Scalars> u;       ///< specific internal energy
-  [[no_unique_address]] Optional<F.energy, Scalars> du;      ///< du/dt
-  [[no_unique_address]] Optional<F.xsph, Vectors> vxsph;     ///< XSPH drift velocity
-  [[no_unique_address]] Optional<F.continuity, Scalars> drho;  ///< d rho/dt
-  [[no_unique_address]] Optional<F.alpha, Scalars> alpha;    ///< viscosity alpha_i
-  [[no_unique_address]] Optional<F.alpha_rate, Scalars> dalpha;  ///< d alpha/dt
+  [[no_unique_address]] Optional<F.energy, Scalars> u;                  ///< specific internal energy
+  [[no_unique_address]] Optional<F.energy, Scalars> du;                 ///< du/dt
+  [[no_unique_address]] Optional<F.xsph, Vectors> vxsph;                ///< XSPH drift velocity
+  [[no_unique_address]] Optional<F.continuity, Scalars> drho;           ///< d rho/dt
+  [[no_unique_address]] Optional<F.alpha, Scalars> alpha;               ///< viscosity alpha_i
+  [[no_unique_address]] Optional<F.alpha_rate, Scalars> dalpha;         ///< d alpha/dt
   [[no_unique_address]] Optional<F.velocity_gradients, Scalars> divv;   ///< div v
   [[no_unique_address]] Optional<F.velocity_gradients, Scalars> curlv;  ///< |curl v|
 
@@ -118,8 +118,7 @@ class Particles {
   void append(const Particles& other) {
     const std::size_t n0 = size(), n1 = other.size();
     resize(n0 + n1);
-    zip_fields([&](std::string_view, auto& dst, const auto& src) { copy_tail(dst, src, n0, n1); },
-               *this, other);
+    zip_fields([&](std::string_view, auto& dst, const auto& src) { copy_tail(dst, src, n0, n1); }, *this, other);
   }
 
   /// Reorder every field: particle k of the result is particle perm[k] of the input.
@@ -129,13 +128,11 @@ class Particles {
   void permute(const std::vector<std::size_t>& perm) {
     const std::size_t n = size();
     if (perm.size() != n)
-      throw InputError(message("Particles::permute: permutation has ", perm.size(),
-                               " entries for ", n, " particles"));
+      throw InputError(message("Particles::permute: permutation has ", perm.size(), " entries for ", n, " particles"));
     std::vector<char> seen(n, 0);
     for (std::size_t k = 0; k < n; ++k) {
       if (perm[k] >= n || seen[perm[k]])
-        throw InputError(message("Particles::permute: entry ", k, " = ", perm[k],
-                                 " is out of range or repeated"));
+        throw InputError(message("Particles::permute: entry ", k, " = ", perm[k], " is out of range or repeated"));
       seen[perm[k]] = 1;
     }
     // seen[k] = 1 for every k now; it marks the particles still to be moved.
@@ -160,17 +157,16 @@ class Particles {
     const std::size_t n = size();
     for_each_field([&](std::string_view name, const auto& fld) {
       if (field_size(fld) != n)
-        throw InputError(message(where, ": field '", name, "' has ", field_size(fld),
-                                 " entries, expected ", n));
+        throw InputError(message(where, ": field '", name, "' has ", field_size(fld), " entries, expected ", n));
     });
     for (std::size_t i = 0; i < n; ++i) {
       for (int d = 0; d < D; ++d) {
         if (!std::isfinite(x(d, i)))
-          throw InputError(message(where, ": particle ", i, " (id ", id[i], ") field 'x' component ",
-                                   d, " is ", x(d, i)));
+          throw InputError(
+              message(where, ": particle ", i, " (id ", id[i], ") field 'x' component ", d, " is ", x(d, i)));
         if (!std::isfinite(v(d, i)))
-          throw InputError(message(where, ": particle ", i, " (id ", id[i], ") field 'v' component ",
-                                   d, " is ", v(d, i)));
+          throw InputError(
+              message(where, ": particle ", i, " (id ", id[i], ") field 'v' component ", d, " is ", v(d, i)));
       }
       if (!(m[i] > 0) || !std::isfinite(m[i]))
         throw InputError(message(where, ": particle ", i, " (id ", id[i], ") field 'm' is ", m[i],
@@ -200,11 +196,15 @@ class Particles {
 
  private:
   template <class T>
-  static std::size_t field_size(const std::vector<T>& f) { return f.size(); }
+  static std::size_t field_size(const std::vector<T>& f) {
+    return f.size();
+  }
   static std::size_t field_size(const Vectors& f) { return static_cast<std::size_t>(f.cols()); }
 
   template <class T>
-  static void resize_field(std::vector<T>& f, std::size_t n) { f.resize(n, T(0)); }
+  static void resize_field(std::vector<T>& f, std::size_t n) {
+    f.resize(n, T(0));
+  }
   static void resize_field(Vectors& f, std::size_t n) {
     const auto old = f.cols();
     f.conservativeResize(Eigen::NoChange, static_cast<Eigen::Index>(n));
@@ -221,11 +221,11 @@ class Particles {
 
   template <class T>
   static void copy_tail(std::vector<T>& d, const std::vector<T>& src, std::size_t n0, std::size_t n1) {
-    std::copy(src.begin(), src.begin() + static_cast<std::ptrdiff_t>(n1),
-              d.begin() + static_cast<std::ptrdiff_t>(n0));
+    std::copy(src.begin(), src.begin() + static_cast<std::ptrdiff_t>(n1), d.begin() + static_cast<std::ptrdiff_t>(n0));
   }
   static void copy_tail(Vectors& d, const Vectors& src, std::size_t n0, std::size_t n1) {
-    d.middleCols(static_cast<Eigen::Index>(n0), static_cast<Eigen::Index>(n1)) = src.leftCols(static_cast<Eigen::Index>(n1));
+    d.middleCols(static_cast<Eigen::Index>(n0), static_cast<Eigen::Index>(n1)) =
+        src.leftCols(static_cast<Eigen::Index>(n1));
   }
 };
 

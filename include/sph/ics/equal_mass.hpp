@@ -34,9 +34,9 @@ namespace sph::ics {
 
 template <int D, class S>
 struct EqualMassLayers {
-  VecArray<D, S> x;          ///< positions
-  double mass = 0;           ///< the one particle mass
-  std::vector<int> layer;    ///< layer index of each particle
+  VecArray<D, S> x;             ///< positions
+  double mass = 0;              ///< the one particle mass
+  std::vector<int> layer;       ///< layer index of each particle
   std::vector<double> layer_y;  ///< position of each layer along the axis
 };
 
@@ -135,8 +135,7 @@ EqualMassLayers<D, S> equal_mass_layers(const Box<D, S>& box, int axis, const st
   };
   while (true) {
     std::array<int, D - 1> n = layer_cells(mu.inverse(std::min(mu_k, mu.total())));
-    for (int it = 0; it < 2; ++it)
-      n = layer_cells(mu.inverse(std::min(mu_k + 0.5 * layer_sigma(n), mu.total())));
+    for (int it = 0; it < 2; ++it) n = layer_cells(mu.inverse(std::min(mu_k + 0.5 * layer_sigma(n), mu.total())));
     const double sg = layer_sigma(n);
     if (mu_k + 0.5 * sg > mu.total() && !counts.empty()) break;  // the rest is less than half a layer
     counts.push_back(n);

@@ -46,12 +46,12 @@
 namespace sph::ics {
 
 struct GlassParams {
-  double eta = 1.2;          ///< h = eta (m/rho)^(1/D) while relaxing (cubic spline kernel)
-  double damping = 3.0;      ///< tau in units of dx / c0 (the sound crossing time of one spacing)
-  double tolerance = 1e-3;   ///< stop when sigma_rho < tolerance
-  int window = 50;           ///< or when sigma_rho fell by less than 1 % over this many steps
-  int max_steps = 3000;      ///< or after this many steps at the latest
-  std::uint64_t seed = 1;    ///< of the random start
+  double eta = 1.2;         ///< h = eta (m/rho)^(1/D) while relaxing (cubic spline kernel)
+  double damping = 3.0;     ///< tau in units of dx / c0 (the sound crossing time of one spacing)
+  double tolerance = 1e-3;  ///< stop when sigma_rho < tolerance
+  int window = 50;          ///< or when sigma_rho fell by less than 1 % over this many steps
+  int max_steps = 3000;     ///< or after this many steps at the latest
+  std::uint64_t seed = 1;   ///< of the random start
 
   void validate() const {
     if (!(eta > 0) || !std::isfinite(eta)) throw InputError(message("glass: eta = ", eta, " (must be > 0)"));
@@ -65,11 +65,11 @@ struct GlassParams {
 };
 
 struct GlassReport {
-  int steps = 0;              ///< relaxation steps taken
-  double sigma_initial = 0;   ///< sigma_rho of the random start
-  double sigma_final = 0;     ///< sigma_rho of the result
-  bool converged = false;     ///< sigma_final < tolerance
-  bool settled = false;       ///< stopped because sigma_rho no longer fell
+  int steps = 0;             ///< relaxation steps taken
+  double sigma_initial = 0;  ///< sigma_rho of the random start
+  double sigma_final = 0;    ///< sigma_rho of the result
+  bool converged = false;    ///< sigma_final < tolerance
+  bool settled = false;      ///< stopped because sigma_rho no longer fell
 };
 
 namespace detail {
@@ -142,7 +142,7 @@ VecArray<D, S> glass(const Box<D, S>& box, std::size_t n, const GlassParams& prm
   Simulation<Sc> sim(std::move(p), par, box);
   GlassReport rep;
   rep.sigma_initial = rep.sigma_final = detail::density_scatter(sim.particles());
-  const double tau = prm.damping * dx;  // c0 = 1
+  const double tau = prm.damping * dx;           // c0 = 1
   std::vector<double> history{rep.sigma_final};  // sigma_rho after each step
   while (rep.sigma_final >= prm.tolerance && rep.steps < prm.max_steps) {
     const double dt = double(sim.step());

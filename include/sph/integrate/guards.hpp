@@ -10,19 +10,17 @@
 
 #include "sph/core/box.hpp"
 #include "sph/core/errors.hpp"
-#include "sph/core/types.hpp"
 #include "sph/core/fields.hpp"
+#include "sph/core/types.hpp"
 #include "sph/integrate/timestep.hpp"
 
 namespace sph {
 
 namespace detail {
 template <class P>
-[[noreturn]] void instability(const P& p, std::size_t i, std::int64_t step, double time,
-                              std::string_view what) {
-  throw InstabilityError(message("step ", step, " (t = ", time, "): particle ", i, " (id ", p.id[i],
-                                 ") at x = (", p.x.col(static_cast<Eigen::Index>(i)).transpose(),
-                                 "): ", what));
+[[noreturn]] void instability(const P& p, std::size_t i, std::int64_t step, double time, std::string_view what) {
+  throw InstabilityError(message("step ", step, " (t = ", time, "): particle ", i, " (id ", p.id[i], ") at x = (",
+                                 p.x.col(static_cast<Eigen::Index>(i)).transpose(), "): ", what));
 }
 }  // namespace detail
 

@@ -9,10 +9,10 @@
 namespace sph {
 
 struct RunState {
-  std::int64_t step = 0;        ///< steps taken
-  double time = 0;              ///< simulated time
-  double dt = 0;                ///< the last step taken (the time-step growth limit needs it)
-  double dt_next = 0;           ///< the step the CFL condition allows next (0: not yet computed)
+  std::int64_t step = 0;             ///< steps taken
+  double time = 0;                   ///< simulated time
+  double dt = 0;                     ///< the last step taken (the time-step growth limit needs it)
+  double dt_next = 0;                ///< the step the CFL condition allows next (0: not yet computed)
   std::int64_t outputs_written = 0;  ///< snapshots written so far (index of the next one)
 
   template <class Self, class Fn>

@@ -38,14 +38,13 @@ struct TimestepParams {
       throw InputError(message("TimestepParams: force = ", force, " (must lie in (0, 1])"));
     if (!(energy >= S(0) && energy <= S(1)))
       throw InputError(message("TimestepParams: energy = ", energy, " (must lie in [0, 1])"));
-    if (!(growth >= S(1)))
-      throw InputError(message("TimestepParams: growth = ", growth, " (must be >= 1)"));
+    if (!(growth >= S(1))) throw InputError(message("TimestepParams: growth = ", growth, " (must be >= 1)"));
     if (!(velocity_tolerance >= S(0)) || max_corrections < 0)
-      throw InputError(message("TimestepParams: velocity_tolerance = ", velocity_tolerance, ", max_corrections = ",
-                               max_corrections, " (need >= 0)"));
+      throw InputError(message("TimestepParams: velocity_tolerance = ", velocity_tolerance,
+                               ", max_corrections = ", max_corrections, " (need >= 0)"));
     if (!(dt_min >= S(0)) || !(dt_max > dt_min))
-      throw InputError(message("TimestepParams: dt_min = ", dt_min, ", dt_max = ", dt_max,
-                               " (need 0 <= dt_min < dt_max)"));
+      throw InputError(
+          message("TimestepParams: dt_min = ", dt_min, ", dt_max = ", dt_max, " (need 0 <= dt_min < dt_max)"));
   }
 };
 

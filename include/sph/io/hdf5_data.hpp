@@ -48,8 +48,8 @@ inline bool has_link(const Node& parent, const std::string& name) {
 
 inline Node create_group(const Node& parent, const std::string& name) {
   const std::string path = parent.child(name);
-  return {group_handle(H5Gcreate2(parent.id(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), parent.file,
-                       path, "cannot create group"),
+  return {group_handle(H5Gcreate2(parent.id(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), parent.file, path,
+                       "cannot create group"),
           parent.file, path};
 }
 
@@ -101,9 +101,9 @@ void write_attribute(const Node& n, const std::string& name, const std::vector<T
   remove_attribute_if_present(n, name);
   const hsize_t dims[1] = {static_cast<hsize_t>(values.size())};
   Handle space = space_handle(H5Screate_simple(1, dims, nullptr), n.file, n.label(), "cannot create dataspace");
-  Handle attr = attribute_handle(
-      H5Acreate2(n.id(), name.c_str(), native_type<T>(), space.get(), H5P_DEFAULT, H5P_DEFAULT), n.file,
-      n.label(), message("cannot create ", what).c_str());
+  Handle attr =
+      attribute_handle(H5Acreate2(n.id(), name.c_str(), native_type<T>(), space.get(), H5P_DEFAULT, H5P_DEFAULT),
+                       n.file, n.label(), message("cannot create ", what).c_str());
   if (H5Awrite(attr.get(), native_type<T>(), values.data()) < 0)
     fail(n.file, n.label(), message("cannot write ", what).c_str());
   if (!attr.close()) fail(n.file, n.label(), message("cannot close ", what).c_str());
@@ -121,8 +121,7 @@ inline void write_string_attribute(const Node& n, const std::string& name, const
   remove_attribute_if_present(n, name);
   Handle type = type_handle(H5Tcopy(H5T_C_S1), n.file, n.label(), "cannot create string type");
   // HDF5 refuses a zero-size string type: an empty string is one NUL byte.
-  if (H5Tset_size(type.get(), value.empty() ? 1 : value.size()) < 0 ||
-      H5Tset_strpad(type.get(), H5T_STR_NULLTERM) < 0)
+  if (H5Tset_size(type.get(), value.empty() ? 1 : value.size()) < 0 || H5Tset_strpad(type.get(), H5T_STR_NULLTERM) < 0)
     fail(n.file, n.label(), message("cannot size ", what).c_str());
   Handle space = space_handle(H5Screate(H5S_SCALAR), n.file, n.label(), "cannot create dataspace");
   Handle attr = attribute_handle(H5Acreate2(n.id(), name.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT),
@@ -179,8 +178,7 @@ inline std::string read_string_attribute(const Node& n, const std::string& name)
   Handle ftype = type_handle(H5Aget_type(attr.get()), n.file, n.label(), "cannot read attribute type");
   if (H5Tget_class(ftype.get()) != H5T_STRING) fail(n.file, n.label(), what + " is not a string");
   Handle space = space_handle(H5Aget_space(attr.get()), n.file, n.label(), "cannot read attribute dataspace");
-  if (H5Sget_simple_extent_npoints(space.get()) != 1)
-    fail(n.file, n.label(), what + " is not a single string");
+  if (H5Sget_simple_extent_npoints(space.get()) != 1) fail(n.file, n.label(), what + " is not a single string");
   std::string out;
   const htri_t vlen = H5Tis_variable_str(ftype.get());
   if (vlen < 0) fail(n.file, n.label(), message("cannot inspect ", what));
@@ -241,8 +239,8 @@ template <class T>
 Node create_dataset(const Node& parent, const std::string& name, const T* data, const std::vector<hsize_t>& dims,
                     const Storage& storage = {}) {
   const std::string path = parent.child(name);
-  Handle space = space_handle(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), parent.file,
-                              path, "cannot create dataspace");
+  Handle space = space_handle(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), parent.file, path,
+                              "cannot create dataspace");
   hsize_t count = 1;
   for (hsize_t d : dims) count *= d;
   Handle dcpl = plist_handle(H5Pcreate(H5P_DATASET_CREATE), parent.file, path, "cannot create property list");

@@ -21,10 +21,10 @@ namespace detail {
 /// Raw bytes of a dataset or attribute, read in its own file type (no conversion).
 inline std::vector<unsigned char> raw_bytes(hid_t obj, bool is_attribute, const std::string& file,
                                             const std::string& where) {
-  h5::Handle type = h5::type_handle(is_attribute ? H5Aget_type(obj) : H5Dget_type(obj), file, where,
-                                    "cannot read datatype");
-  h5::Handle space = h5::space_handle(is_attribute ? H5Aget_space(obj) : H5Dget_space(obj), file, where,
-                                      "cannot read dataspace");
+  h5::Handle type =
+      h5::type_handle(is_attribute ? H5Aget_type(obj) : H5Dget_type(obj), file, where, "cannot read datatype");
+  h5::Handle space =
+      h5::space_handle(is_attribute ? H5Aget_space(obj) : H5Dget_space(obj), file, where, "cannot read dataspace");
   const hssize_t count = H5Sget_simple_extent_npoints(space.get());
   std::vector<unsigned char> bytes(static_cast<std::size_t>(count) * H5Tget_size(type.get()));
   if (!bytes.empty()) {

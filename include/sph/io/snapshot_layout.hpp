@@ -32,12 +32,18 @@ inline constexpr std::array<FieldLayout, 18> field_layouts{{
     {"v", "Velocities", "", {0, 1, -1, 0, 0}, "Velocities of the particles"},
     {"a", "Accelerations", "Acceleration", {0, 1, -2, 0, 0}, "Hydrodynamic accelerations dv/dt"},
     {"m", "Masses", "Mass", {1, 0, 0, 0, 0}, "Masses of the particles"},
-    {"h", "SmoothingLengths", "SmoothingLength", {0, 1, 0, 0, 0},
+    {"h",
+     "SmoothingLengths",
+     "SmoothingLength",
+     {0, 1, 0, 0, 0},
      "Smoothing lengths h; the kernel support radius is (HydroScheme/Kernel gamma) x h"},
     {"rho", "Densities", "Density", {1, -3, 0, 0, 0}, "Densities by kernel summation"},
     {"p", "Pressures", "Pressure", {1, -1, -2, 0, 0}, "Pressures from the equation of state"},
     {"cs", "SoundSpeeds", "SoundSpeed", {0, 1, -1, 0, 0}, "Sound speeds"},
-    {"omega", "GradHCorrections", "", {0, 0, 0, 0, 0},
+    {"omega",
+     "GradHCorrections",
+     "",
+     {0, 0, 0, 0, 0},
      "Grad-h correction factors Omega = 1 + h/(D rho) sum_j m_j dW_ij/dh "
      "(Springel & Hernquist 2002; Price 2012, sec. 3)"},
     {"id", "ParticleIDs", "ParticleID", {0, 0, 0, 0, 0}, "Unique identifiers of the particles"},
@@ -79,9 +85,9 @@ std::string field_list() {
 
 // ---- group and attribute names shared by the writer and the reader ----------------------------
 inline constexpr const char* gas_group = "PartType0";
-inline constexpr const char* engine_group = "SPH";           ///< the engine's own group
-inline constexpr const char* restart_group = "SPH/Restart";  ///< integrator state, if written
+inline constexpr const char* engine_group = "SPH";                         ///< the engine's own group
+inline constexpr const char* restart_group = "SPH/Restart";                ///< integrator state, if written
 inline constexpr const char* restart_fields_group = "SPH/Restart/Fields";  ///< links to every store field
-inline constexpr int num_particle_types = 7;  ///< SWIFT's particle types; gas is type 0
+inline constexpr int num_particle_types = 7;                               ///< SWIFT's particle types; gas is type 0
 
 }  // namespace sph::io

@@ -34,7 +34,7 @@ struct Units {
 
 struct SnapshotMeta {
   // ---- the scene, written by the writer and read back ---------------------------------------
-  std::string scene;                   ///< scene name (Header/RunName, SPH/Scene)
+  std::string scene;                    ///< scene name (Header/RunName, SPH/Scene)
   std::string kernel = "cubic-spline";  ///< Kernel::name (HydroScheme/Kernel function)
   /// Support radius / stored smoothing length. The engine stores h with support = K::support h,
   /// so this is K::support (2 for cubic spline and Wendland, 3 for the truncated Gaussian);
@@ -64,11 +64,11 @@ struct SnapshotMeta {
   std::function<void(std::string_view)> progress;
 
   // ---- filled by the reader --------------------------------------------------------------
-  int dimension = 0;                   ///< Header/Dimension (3 when absent: GADGET)
+  int dimension = 0;                        ///< Header/Dimension (3 when absent: GADGET)
   std::array<std::uint64_t, 7> num_part{};  ///< Header/NumPart_ThisFile (types 1..6 are not read)
-  std::string code;                    ///< Header/Code ("SWIFT" for ours)
-  std::string engine;                  ///< SPH/Engine ("" for a file not written by this engine)
-  std::string engine_version;          ///< SPH/Engine version
+  std::string code;                         ///< Header/Code ("SWIFT" for ours)
+  std::string engine;                       ///< SPH/Engine ("" for a file not written by this engine)
+  std::string engine_version;               ///< SPH/Engine version
 };
 
 /// Set kernel name and gamma from a kernel type (Kernel<Shape, D, S>).

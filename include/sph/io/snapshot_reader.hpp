@@ -91,8 +91,7 @@ void check_finite(const h5::Node& ds, const S* v, std::size_t count, std::size_t
 template <int D, class S>
 void read_vectors(const h5::Node& ds, VecArray<D, S>& out, std::size_t n) {
   const h5::DatasetShape s = h5::shape_of(ds);
-  if (s.type_class != H5T_FLOAT && s.type_class != H5T_INTEGER)
-    h5::fail(ds.file, ds.label(), "is not numeric");
+  if (s.type_class != H5T_FLOAT && s.type_class != H5T_INTEGER) h5::fail(ds.file, ds.label(), "is not numeric");
   if (s.dims.size() != 2 || s.dims[0] != n || (s.dims[1] != 3 && s.dims[1] != static_cast<hsize_t>(D)))
     h5::fail(ds.file, ds.label(),
              message("has shape ", h5::shape_text(s.dims), ", expected (", n, ", 3) for ", n, " particles"));
@@ -120,8 +119,8 @@ void read_scalars(const h5::Node& ds, std::vector<T>& out, std::size_t n) {
     h5::fail(ds.file, ds.label(), "is not numeric");
   }
   if (s.dims.size() != 1 || s.dims[0] != n)
-    h5::fail(ds.file, ds.label(), message("has shape ", h5::shape_text(s.dims), ", expected (", n, ",) for ", n,
-                                          " particles"));
+    h5::fail(ds.file, ds.label(),
+             message("has shape ", h5::shape_text(s.dims), ", expected (", n, ",) for ", n, " particles"));
   out.resize(n);
   h5::read_dataset(ds, out.data(), n);
   if constexpr (std::is_floating_point_v<T>) check_finite(ds, out.data(), n, 1);
@@ -219,8 +218,7 @@ P read_snapshot(const std::filesystem::path& file, SnapshotMeta* meta_out = null
   const h5::Node header = h5::open_group(root, "Header");
 
   const int dim = h5::has_attribute(header, "Dimension") ? h5::read_attribute_value<int>(header, "Dimension") : 3;
-  if (dim != D)
-    h5::fail(name, "Header/Dimension", message("the file is ", dim, "-D but the scene is ", D, "-D"));
+  if (dim != D) h5::fail(name, "Header/Dimension", message("the file is ", dim, "-D but the scene is ", D, "-D"));
   if (h5::has_attribute(header, "NumFilesPerSnapshot")) {
     const long long nfiles = h5::read_attribute_value<long long>(header, "NumFilesPerSnapshot");
     if (nfiles != 1)

@@ -88,8 +88,8 @@ inline void check_meta(const std::filesystem::path& file, const SnapshotMeta& me
     bad("compression_level (must be 1..9)", meta.compression_level);
   for (int d = 0; d < dim; ++d)
     if (!(meta.box_hi[d] > meta.box_lo[d]) || !std::isfinite(meta.box_hi[d] - meta.box_lo[d]))
-      throw InputError(message("cannot write '", file.string(), "': SnapshotMeta box axis ", d, " is [",
-                               meta.box_lo[d], ", ", meta.box_hi[d], "]"));
+      throw InputError(message("cannot write '", file.string(), "': SnapshotMeta box axis ", d, " is [", meta.box_lo[d],
+                               ", ", meta.box_hi[d], "]"));
   const double units[] = {meta.units.mass, meta.units.length, meta.units.time, meta.units.current,
                           meta.units.temperature};
   for (double u : units)

@@ -14,8 +14,7 @@
 
 namespace sph {
 
-inline constexpr std::array<std::string_view, 4> kernel_names{"gaussian", "cubic", "wendland-c2",
-                                                              "wendland-c4"};
+inline constexpr std::array<std::string_view, 4> kernel_names{"gaussian", "cubic", "wendland-c2", "wendland-c4"};
 
 template <int D, class S = double, class F>
 decltype(auto) with_kernel(std::string_view name, F&& f) {
@@ -23,8 +22,7 @@ decltype(auto) with_kernel(std::string_view name, F&& f) {
   if (name == "cubic" || name == "cubic-spline" || name == "m4") return f(std::type_identity<CubicSpline<D, S>>{});
   if (name == "wendland-c2") return f(std::type_identity<WendlandC2<D, S>>{});
   if (name == "wendland-c4") return f(std::type_identity<WendlandC4<D, S>>{});
-  throw InputError(message("unknown kernel '", name,
-                           "' (expected one of: gaussian, cubic, wendland-c2, wendland-c4)"));
+  throw InputError(message("unknown kernel '", name, "' (expected one of: gaussian, cubic, wendland-c2, wendland-c4)"));
 }
 
 }  // namespace sph

@@ -15,9 +15,9 @@ template <int D, class S>
 struct CubicSplineShape {
   static constexpr S support = 2;
   static constexpr const char* name = "cubic-spline";
-  static constexpr S sigma = D == 1 ? S(2) / S(3)
-                           : D == 2 ? S(10) / (S(7) * std::numbers::pi_v<S>)
-                                    : S(1) / std::numbers::pi_v<S>;
+  static constexpr S sigma = D == 1   ? S(2) / S(3)
+                             : D == 2 ? S(10) / (S(7) * std::numbers::pi_v<S>)
+                                      : S(1) / std::numbers::pi_v<S>;
   static S f(S q) {
     const S t2 = std::max(S(0), S(2) - q), t1 = std::max(S(0), S(1) - q);
     return S(0.25) * t2 * t2 * t2 - t1 * t1 * t1;

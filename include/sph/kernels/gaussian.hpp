@@ -25,19 +25,17 @@ template <int D, class S>
 struct GaussianShape {
   static constexpr S support = 3;
   static constexpr const char* name = "gaussian";
-  static constexpr double e9 = 1.2340980408667956e-4;    // exp(-9)
-  static constexpr double erf3 = 0.99997790950300141;    // erf(3)
+  static constexpr double e9 = 1.2340980408667956e-4;  // exp(-9)
+  static constexpr double erf3 = 0.99997790950300141;  // erf(3)
   static constexpr double pi = std::numbers::pi;
-  static constexpr S sigma = D == 1 ? S(1.0 / (1.7724538509055160 * erf3 - 42.0 * e9))
-                           : D == 2 ? S(1.0 / (pi * (1.0 - 50.5 * e9)))
-                                    : S(1.0 / (5.5683279968317078 * erf3 - 171.6 * pi * e9));
+  static constexpr S sigma = D == 1   ? S(1.0 / (1.7724538509055160 * erf3 - 42.0 * e9))
+                             : D == 2 ? S(1.0 / (pi * (1.0 - 50.5 * e9)))
+                                      : S(1.0 / (5.5683279968317078 * erf3 - 171.6 * pi * e9));
   static S f(S q) {
     // f > 0 for q < 3 in exact arithmetic; near q = 3 the difference cancels to round-off.
     return q < S(3) ? std::max(S(0), std::exp(-q * q) - S(e9) * (S(10) - q * q)) : S(0);
   }
-  static S df(S q) {
-    return q < S(3) ? S(-2) * q * (std::exp(-q * q) - S(e9)) : S(0);
-  }
+  static S df(S q) { return q < S(3) ? S(-2) * q * (std::exp(-q * q) - S(e9)) : S(0); }
 };
 
 template <int D, class S = double>

@@ -41,9 +41,7 @@ struct Kernel {
     return dW_norm(hinv) * shape::df(r * hinv);
   }
   /// grad_i W(|r_i - r_j|, h) for r_ij = r_i - r_j of length r (zero at r = 0).
-  static VecD gradW(const VecD& rij, S r, S h) {
-    return r > S(0) ? VecD(rij * (dWdr(r, h) / r)) : VecD::Zero();
-  }
+  static VecD gradW(const VecD& rij, S r, S h) { return r > S(0) ? VecD(rij * (dWdr(r, h) / r)) : VecD::Zero(); }
   static S dWdh(S r, S h) {
     const S hinv = S(1) / h;
     const S q = r * hinv;

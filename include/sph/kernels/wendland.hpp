@@ -19,9 +19,9 @@ template <int D, class S>
 struct WendlandC2Shape {
   static constexpr S support = 2;
   static constexpr const char* name = "wendland-c2";
-  static constexpr S sigma = (D == 1 ? S(5) / S(4)
-                            : D == 2 ? S(7) / std::numbers::pi_v<S>
-                                     : S(21) / (S(2) * std::numbers::pi_v<S>)) /
+  static constexpr S sigma = (D == 1   ? S(5) / S(4)
+                              : D == 2 ? S(7) / std::numbers::pi_v<S>
+                                       : S(21) / (S(2) * std::numbers::pi_v<S>)) /
                              S(1 << D);
   static S f(S q) {
     const S s = S(0.5) * q, t = std::max(S(0), S(1) - s);
@@ -39,9 +39,9 @@ template <int D, class S>
 struct WendlandC4Shape {
   static constexpr S support = 2;
   static constexpr const char* name = "wendland-c4";
-  static constexpr S sigma = (D == 1 ? S(3) / S(2)
-                            : D == 2 ? S(9) / std::numbers::pi_v<S>
-                                     : S(495) / (S(32) * std::numbers::pi_v<S>)) /
+  static constexpr S sigma = (D == 1   ? S(3) / S(2)
+                              : D == 2 ? S(9) / std::numbers::pi_v<S>
+                                       : S(495) / (S(32) * std::numbers::pi_v<S>)) /
                              S(1 << D);
   static S f(S q) {
     const S s = S(0.5) * q, t = std::max(S(0), S(1) - s);

@@ -41,9 +41,8 @@ void density_fixed_h(P& p, const Finder& finder) {
     const auto i = static_cast<Index>(ii);
     const S hi = p.h[i];
     S rho = 0;
-    finder.for_each_neighbour(i, Kernel::support * hi, [&](Index j, const auto&, S r2) {
-      rho += p.m[j] * Kernel::W(std::sqrt(r2), hi);
-    });
+    finder.for_each_neighbour(i, Kernel::support * hi,
+                              [&](Index j, const auto&, S r2) { rho += p.m[j] * Kernel::W(std::sqrt(r2), hi); });
     p.rho[i] = rho;
     p.omega[i] = S(1);
   }

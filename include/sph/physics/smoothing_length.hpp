@@ -17,8 +17,8 @@
 // neighbours (used for velocity gradients and the continuity rate).
 #include <algorithm>
 #include <array>
-#include <cstdint>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <string>
 #include <utility>
@@ -43,13 +43,10 @@ struct SmoothingLengthParams {
     if (!(eta > S(0)) || !std::isfinite(eta))
       throw InputError(message("SmoothingLengthParams: eta = ", eta, " (must be positive)"));
     if (!(tolerance > S(0)) || !(tolerance < S(0.1)))
-      throw InputError(message("SmoothingLengthParams: tolerance = ", tolerance,
-                               " (must lie in (0, 0.1))"));
-    if (max_iterations < 1)
-      throw InputError(message("SmoothingLengthParams: max_iterations = ", max_iterations));
+      throw InputError(message("SmoothingLengthParams: tolerance = ", tolerance, " (must lie in (0, 0.1))"));
+    if (max_iterations < 1) throw InputError(message("SmoothingLengthParams: max_iterations = ", max_iterations));
     if (!(cache_margin >= S(1)))
-      throw InputError(message("SmoothingLengthParams: cache_margin = ", cache_margin,
-                               " (must be >= 1)"));
+      throw InputError(message("SmoothingLengthParams: cache_margin = ", cache_margin, " (must be >= 1)"));
   }
 };
 
@@ -209,9 +206,8 @@ bool solve_one_h(P& p, const Finder& finder, const SmoothingLengthParams<typenam
     if (support * h > radius) {
       radius = prm.cache_margin * support * h;
       cache.clear();
-      finder.for_each_neighbour(i, radius, [&](Index j, const Vec<D, S>& rij, S r2) {
-        cache.push(j, rij, r2, p.m[j]);
-      });
+      finder.for_each_neighbour(i, radius,
+                                [&](Index j, const Vec<D, S>& rij, S r2) { cache.push(j, rij, r2, p.m[j]); });
     }
     sum = density_sum<Kernel>(cache, h);
     const S target = h_of_rho<D>(mi, sum.rho, prm.eta);
@@ -258,29 +254,28 @@ bool solve_one_h(P& p, const Finder& finder, const SmoothingLengthParams<typenam
 /// an iteration: the engine passes h_i (1 + dt (div v)_i / D), the change of h that the
 /// continuity equation predicts over the step.
 template <class Kernel, class P, class Finder, class Then, class Start>
-void solve_density_h(P& p, const Finder& finder, const SmoothingLengthParams<typename P::Scalar>& prm,
-                     Then&& then, Start&& start) {
+void solve_density_h(P& p, const Finder& finder, const SmoothingLengthParams<typename P::Scalar>& prm, Then&& then,
+                     Start&& start) {
   using S = typename P::Scalar;
   constexpr int D = P::dim;
   using Cache = NeighbourCache<D, S>;
   detail::FirstFailure fail;
   const S margin_support = prm.cache_margin * Kernel::support;
-  finder.for_all_spans(margin_support, Query::gather, [] { return Cache{}; },
-                       [&](Cache& cache, const NeighbourSpan<D, S>& s) {
-                         const Index i = s.i;
-                         cache.assign(s, p.m.data());
-                         const S h0 = start(i);
-                         if (detail::solve_one_h<Kernel>(p, finder, prm, i, cache, margin_support * p.h[i], h0,
-                                                         fail))
-                           then(i, cache, p.h[i]);
-                       });
+  finder.for_all_spans(
+      margin_support, Query::gather, [] { return Cache{}; },
+      [&](Cache& cache, const NeighbourSpan<D, S>& s) {
+    const Index i = s.i;
+    cache.assign(s, p.m.data());
+    const S h0 = start(i);
+    if (detail::solve_one_h<Kernel>(p, finder, prm, i, cache, margin_support * p.h[i], h0, fail))
+      then(i, cache, p.h[i]);
+      });
   if (fail.index >= 0) throw InstabilityError(fail.what);
 }
 
 /// The same, starting every particle from its stored h.
 template <class Kernel, class P, class Finder, class Then>
-void solve_density_h(P& p, const Finder& finder, const SmoothingLengthParams<typename P::Scalar>& prm,
-                     Then&& then) {
+void solve_density_h(P& p, const Finder& finder, const SmoothingLengthParams<typename P::Scalar>& prm, Then&& then) {
   solve_density_h<Kernel>(p, finder, prm, then, [&p](Index i) { return p.h[i]; });
 }
 
@@ -298,9 +293,8 @@ void gather_pass(const P& p, const Finder& finder, Then&& then) {
     for (long long ii = 0; ii < n; ++ii) {
       const auto i = static_cast<Index>(ii);
       cache.clear();
-      finder.for_each_neighbour(i, Kernel::support * p.h[i], [&](Index j, const Vec<D, S>& rij, S r2) {
-        cache.push(j, rij, r2, p.m[j]);
-      });
+      finder.for_each_neighbour(i, Kernel::support * p.h[i],
+                                [&](Index j, const Vec<D, S>& rij, S r2) { cache.push(j, rij, r2, p.m[j]); });
       then(i, cache, p.h[i]);
     }
   }

@@ -27,14 +27,14 @@ namespace sph {
 
 template <class S = double>
 struct SwitchParams {
-  S alpha_min = S(0.1);  ///< Morris-Monaghan floor (Cullen-Dehnen decays to alpha_loc >= 0)
-  S sigma = S(0.1);      ///< decay rate: tau = h/(sigma c)
+  S alpha_min = S(0.1);    ///< Morris-Monaghan floor (Cullen-Dehnen decays to alpha_loc >= 0)
+  S sigma = S(0.1);        ///< decay rate: tau = h/(sigma c)
   S alpha_initial = S(1);  ///< alpha_i at start (evolving switches)
 
   void validate(S alpha_max) const {
     if (!(alpha_min >= S(0)) || !(alpha_min <= alpha_max))
-      throw InputError(message("SwitchParams: alpha_min = ", alpha_min, " (must lie in [0, alpha_max = ",
-                               alpha_max, "])"));
+      throw InputError(
+          message("SwitchParams: alpha_min = ", alpha_min, " (must lie in [0, alpha_max = ", alpha_max, "])"));
     if (!(sigma > S(0)) || !std::isfinite(sigma))
       throw InputError(message("SwitchParams: sigma = ", sigma, " (must be positive)"));
     if (!(alpha_initial >= S(0)) || !std::isfinite(alpha_initial))
@@ -58,8 +58,7 @@ S morris_monaghan_rate(S alpha, S divv, S c, S h, S alpha_min, S alpha_max, S si
 
 /// Cullen-Dehnen alpha_i after a step dt, given div v before (divv_old) and after (divv) it.
 template <class S>
-S cullen_dehnen_alpha(S alpha, S divv, S divv_old, S curlv, S c, S h, S H, S dt, S alpha_max,
-                      S sigma) {
+S cullen_dehnen_alpha(S alpha, S divv, S divv_old, S curlv, S c, S h, S H, S dt, S alpha_max, S sigma) {
   if (!(dt > S(0))) return alpha;
   const S ddivv = (divv - divv_old) / dt;
   const S d2 = divv * divv, w2 = curlv * curlv;

@@ -26,14 +26,14 @@ namespace sph {
 
 template <class S = double>
 struct ViscosityParams {
-  S alpha = S(1);     ///< linear (bulk) coefficient; the maximum alpha when a switch is on
-  S beta = S(2);      ///< quadratic (von Neumann-Richtmyer) coefficient
-  S eta2 = S(0.01);   ///< eta^2 / h^2: keeps mu finite as r -> 0
+  S alpha = S(1);    ///< linear (bulk) coefficient; the maximum alpha when a switch is on
+  S beta = S(2);     ///< quadratic (von Neumann-Richtmyer) coefficient
+  S eta2 = S(0.01);  ///< eta^2 / h^2: keeps mu finite as r -> 0
 
   void validate() const {
     if (!(alpha >= S(0)) || !(beta >= S(0)) || !(eta2 > S(0)) || !std::isfinite(alpha + beta + eta2))
-      throw InputError(message("ViscosityParams: alpha = ", alpha, ", beta = ", beta, ", eta2 = ",
-                               eta2, " (need alpha, beta >= 0 and eta2 > 0, all finite)"));
+      throw InputError(message("ViscosityParams: alpha = ", alpha, ", beta = ", beta, ", eta2 = ", eta2,
+                               " (need alpha, beta >= 0 and eta2 > 0, all finite)"));
   }
 };
 
@@ -84,7 +84,8 @@ struct ViscosityTerm {
       al *= f;
       b *= f;
     }
-    const S Pi = monaghan_viscosity(g.w * g.r, g.r2, S(0.5) * (i.h + h[j]), S(0.5) * (i.c + cs[j]), rhobar, al, b, eta2);
+    const S Pi =
+        monaghan_viscosity(g.w * g.r, g.r2, S(0.5) * (i.h + h[j]), S(0.5) * (i.c + cs[j]), rhobar, al, b, eta2);
     out.f -= mj * Pi * dWbar;
     out.du += S(0.5) * mj * Pi * dWbar * g.w;
   }

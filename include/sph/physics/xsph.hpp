@@ -47,8 +47,9 @@ struct XsphTerm {
   void pair(const Own& i, const Pair<D, S>& g, PairSum<D, S>& out) const {
     const std::size_t j = g.j;
     const S rhobar = S(0.5) * (i.rho + rho[j]);
-    const S Wbar = S(0.5) * Kernel::sigma *
-                   (ipow_dim<D>(g.hinv_i) * shape::f(g.r * g.hinv_i) + ipow_dim<D>(g.hinv_j) * shape::f(g.r * g.hinv_j));
+    const S Wbar =
+        S(0.5) * Kernel::sigma *
+        (ipow_dim<D>(g.hinv_i) * shape::f(g.r * g.hinv_i) + ipow_dim<D>(g.hinv_j) * shape::f(g.r * g.hinv_j));
     const S wx = xsph_weight(m[j], rhobar, Wbar, epsilon);
     for (int d = 0; d < D; ++d) out.drift[d] += wx * g.vij[d];
   }

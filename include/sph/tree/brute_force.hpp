@@ -33,18 +33,22 @@ class BruteForce {
 
   template <class F>
   void for_each_neighbour(Index i, S radius, F&& f) const {
-    visit(i, [&](Index, S) { return radius; }, f);
+    visit(
+        i, [&](Index, S) { return radius; }, f);
   }
   template <class F>
   void for_each_neighbour_symmetric(Index i, S support, F&& f) const {
-    visit(i, [&](Index j, S) { return support * std::max(h_[i], h_[j]); }, f);
+    visit(
+        i, [&](Index j, S) { return support * std::max(h_[i], h_[j]); }, f);
   }
   template <class F>
   void for_all(S support, Query q, F&& f) const {
     struct None {};
-    for_all_spans(support, q, [] { return None{}; }, [&f](None&, const NeighbourSpan<D, S>& s) {
+    for_all_spans(
+        support, q, [] { return None{}; },
+        [&f](None&, const NeighbourSpan<D, S>& s) {
       for (std::size_t k = 0; k < s.count; ++k) f(s.i, Index(s.j[k]), s.r_ij(k), s.r2[k]);
-    });
+        });
   }
   /// As Octree::for_all_particles: per-thread ctx = make(), f(ctx, i, j, r_ij, r^2) for i's
   /// neighbours, then done(ctx, i), on one thread.

@@ -56,8 +56,7 @@ InputError bad_particle(const char* who, const VecArray<D, S>& x, const std::vec
                         std::size_t i, const std::string& id) {
   for (int d = 0; d < D; ++d) {
     const S xd = x(d, static_cast<Eigen::Index>(i));
-    if (std::isnan(xd))
-      return InputError(message(who, ": particle ", i, id, " has coordinate x[", d, "] = NaN"));
+    if (std::isnan(xd)) return InputError(message(who, ": particle ", i, id, " has coordinate x[", d, "] = NaN"));
     if (!(xd >= box.lo[d] && xd <= box.hi[d]))
       return InputError(message(who, ": particle ", i, id, " has coordinate x[", d, "] = ", xd, ", outside the box [",
                                 box.lo[d], ", ", box.hi[d], "]"));

@@ -24,9 +24,7 @@ struct NeighbourLists {
   std::size_t size() const { return offsets.empty() ? 0 : offsets.size() - 1; }
   std::size_t pairs() const { return neighbours.size(); }
   std::size_t count(Index i) const { return offsets[i + 1] - offsets[i]; }
-  std::span<const Index> of(Index i) const {
-    return {neighbours.data() + offsets[i], offsets[i + 1] - offsets[i]};
-  }
+  std::span<const Index> of(Index i) const { return {neighbours.data() + offsets[i], offsets[i + 1] - offsets[i]}; }
   bool has_rij() const { return rij.cols() > 0 || pairs() == 0; }
 };
 

@@ -70,15 +70,14 @@ struct SpanVisitor {
 
 /// A neighbour finder in D dimensions with scalar S (see the header comment).
 template <class F, int D, class S>
-concept NeighbourFinder =
-    std::default_initializable<F> &&
+concept NeighbourFinder = std::default_initializable<F> &&
     requires(F& f, const F& cf, const VecArray<D, S>& x, const std::vector<S>& h, const Box<D, S>& box, Index i, S r,
              Query q) {
-      f.build(x, h, box);
-      f.refit_h(h);
-      { cf.size() } -> std::convertible_to<std::size_t>;
-      cf.for_each_neighbour(i, r, detail::PairVisitor<D, S>{});
-      cf.for_all_spans(r, q, detail::MakeContext{}, detail::SpanVisitor<D, S>{});
-    };
+  f.build(x, h, box);
+  f.refit_h(h);
+  { cf.size() } -> std::convertible_to<std::size_t>;
+  cf.for_each_neighbour(i, r, detail::PairVisitor<D, S>{});
+  cf.for_all_spans(r, q, detail::MakeContext{}, detail::SpanVisitor<D, S>{});
+};
 
 }  // namespace sph

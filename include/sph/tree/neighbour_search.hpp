@@ -139,8 +139,8 @@ void walk(const Tree& t, const Vec<Tree::dim, S>& qlo, const Vec<Tree::dim, S>& 
   traverse(
       t.nodes(), t.box(), qlo, qhi, rmax + tol,
       [&](const TreeNode<D>& nd, const Vec<D, S>& s) {
-        const S r = reach(nd) + tol;
-        return box_gap2(nd, s, qlo, qhi) <= r * r;
+    const S r = reach(nd) + tol;
+    return box_gap2(nd, s, qlo, qhi) <= r * r;
       },
       leaf);
 }
@@ -232,22 +232,22 @@ void visit_group(const Tree& t, std::uint32_t g, S support, detail::GroupScratch
   walk(
       t, qlo, qhi, rmax, [rg, support](const TreeNode<D>& nd) { return Sym ? std::max(rg, support * S(nd.hmax)) : rg; },
       [&](const TreeNode<D>& nd, const Vec<D, S>& s) {
-        // Leaves come in particle order for each image, so a chunk shared with the previous
-        // candidate leaf is the first one of this leaf.
-        std::uint32_t c0 = nd.first / cs;
-        const std::uint32_t c1 = (nd.first + nd.count - 1) / cs;
-        if (c0 == last && s == last_s) ++c0;
-        for (std::uint32_t c = c0; c <= c1; ++c) {
-          for (int d = 0; d < D; ++d) {
-            sc.lo[d].push_back(S(clo[d][c]) - s[d]);
-            sc.hi[d].push_back(S(chi[d][c]) - s[d]);
-            sc.shift[d].push_back(s[d]);
-          }
-          if constexpr (Sym) sc.reach.push_back(support * S(chmax[c]));
-          sc.chunk.push_back(c);
-        }
-        last = c1;
-        last_s = s;
+    // Leaves come in particle order for each image, so a chunk shared with the previous
+    // candidate leaf is the first one of this leaf.
+    std::uint32_t c0 = nd.first / cs;
+    const std::uint32_t c1 = (nd.first + nd.count - 1) / cs;
+    if (c0 == last && s == last_s) ++c0;
+    for (std::uint32_t c = c0; c <= c1; ++c) {
+      for (int d = 0; d < D; ++d) {
+        sc.lo[d].push_back(S(clo[d][c]) - s[d]);
+        sc.hi[d].push_back(S(chi[d][c]) - s[d]);
+        sc.shift[d].push_back(s[d]);
+      }
+      if constexpr (Sym) sc.reach.push_back(support * S(chmax[c]));
+      sc.chunk.push_back(c);
+    }
+    last = c1;
+    last_s = s;
       });
   const detail::ChunkList<D, S> list = sc.list();
   detail::Positions<D, S> pos;
@@ -259,8 +259,8 @@ void visit_group(const Tree& t, std::uint32_t g, S support, detail::GroupScratch
   for (std::uint32_t i = grp.first; i < grp.first + grp.count; ++i) {
     std::array<S, D> xi;
     for (int d = 0; d < D; ++d) xi[d] = pos.x[d][i];
-    const std::size_t nh = detail::select_candidates<D, S, Sym, Periodic>(xi, pos.h[i], support, tol, list, pos,
-                                                                           sc.kept.data(), hits);
+    const std::size_t nh =
+        detail::select_candidates<D, S, Sym, Periodic>(xi, pos.h[i], support, tol, list, pos, sc.kept.data(), hits);
     f(std::as_const(sc).span(Index(i), nh));
   }
 }
@@ -298,9 +298,11 @@ template <class Tree, class F>
 void for_all(const Tree& t, typename Tree::Scalar support, Query q, F&& f) {
   using S = typename Tree::Scalar;
   struct None {};
-  grouped_walk(t, "for_all", support, q, [] { return None{}; }, [&f](None&, const NeighbourSpan<Tree::dim, S>& s) {
+  grouped_walk(
+      t, "for_all", support, q, [] { return None{}; },
+      [&f](None&, const NeighbourSpan<Tree::dim, S>& s) {
     for (std::size_t k = 0; k < s.count; ++k) f(s.i, Index(s.j[k]), s.r_ij(k), s.r2[k]);
-  });
+      });
 }
 
 /// f(ctx, i, j, r_ij, r^2) for i's neighbours, then done(ctx, i) (Octree::for_all_particles).
@@ -317,7 +319,7 @@ void for_all_particles(const Tree& t, typename Tree::Scalar support, Query q, Ma
 /// (Octree::neighbour_lists).
 template <class Tree>
 NeighbourLists<Tree::dim, typename Tree::Scalar> neighbour_lists(const Tree& t, typename Tree::Scalar support, Query q,
-                                                                  bool with_rij) {
+                                                                 bool with_rij) {
   constexpr int D = Tree::dim;
   using S = typename Tree::Scalar;
   check_support(support, "neighbour_lists");
@@ -342,16 +344,16 @@ NeighbourLists<Tree::dim, typename Tree::Scalar> neighbour_lists(const Tree& t, 
         Part& part = parts[static_cast<std::size_t>(c)];
         const std::size_t l1 = std::min(nl, (static_cast<std::size_t>(c) + 1) * per_item);
         for (std::size_t l = static_cast<std::size_t>(c) * per_item; l < l1; ++l)
-          visit_group<decltype(sym)::value, decltype(periodic)::value>(
-              t, groups[l], support, sc, [&](const NeighbourSpan<D, S>& s) {
-                for (std::size_t k = 0; k < s.count; ++k) {
-                  part.j.push_back(s.j[k]);
-                  part.r2.push_back(s.r2[k]);
-                  if (with_rij)
-                    for (int d = 0; d < D; ++d) part.rij.push_back(s.rij[d][k]);
-                }
-                out.offsets[s.i + 1] += s.count;
-              });
+          visit_group<decltype(sym)::value, decltype(periodic)::value>(t, groups[l], support, sc,
+                                                                       [&](const NeighbourSpan<D, S>& s) {
+            for (std::size_t k = 0; k < s.count; ++k) {
+              part.j.push_back(s.j[k]);
+              part.r2.push_back(s.r2[k]);
+              if (with_rij)
+                for (int d = 0; d < D; ++d) part.rij.push_back(s.rij[d][k]);
+            }
+            out.offsets[s.i + 1] += s.count;
+          });
       }
     }
   });

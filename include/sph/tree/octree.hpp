@@ -68,16 +68,14 @@ class Octree {
   /// Largest number of particles in a leaf (more only when they share one Morton cell).
   /// Takes effect at the next build.
   void set_bucket_size(std::size_t b) {
-    if (b == 0 || b > (1u << 20))
-      throw InputError(message("Octree: bucket size ", b, " must be in [1, 2^20]"));
+    if (b == 0 || b > (1u << 20)) throw InputError(message("Octree: bucket size ", b, " must be in [1, 2^20]"));
     bucket_ = b;
   }
   std::size_t bucket_size() const { return bucket_; }
   /// for_all and neighbour_lists walk the tree once per group: the largest nodes of at most
   /// group_size particles (or a leaf, if larger). Takes effect at the next build.
   void set_group_size(std::size_t g) {
-    if (g == 0 || g > (1u << 20))
-      throw InputError(message("Octree: group size ", g, " must be in [1, 2^20]"));
+    if (g == 0 || g > (1u << 20)) throw InputError(message("Octree: group size ", g, " must be in [1, 2^20]"));
     group_ = g;
   }
   std::size_t group_size() const { return group_; }
@@ -132,8 +130,8 @@ class Octree {
       throw InputError(message("Octree::refit_h: ", h.size(), " smoothing lengths for ", n_, " particles"));
     for (std::size_t i = 0; i < n_; ++i)
       if (!(h[i] >= 0) || !std::isfinite(h[i]))
-        throw InputError(message("Octree::refit_h: particle ", i, " has h = ", h[i],
-                                 " (must be finite and non-negative)"));
+        throw InputError(
+            message("Octree::refit_h: particle ", i, " has h = ", h[i], " (must be finite and non-negative)"));
     h_ = h;
     refit_chunk_h();
     for (std::size_t k = nodes_.size(); k-- > 0;) {
@@ -193,8 +191,8 @@ class Octree {
   /// Everything the object holds: the tree and its copies of x and h (the candidate loops read
   /// these); the key buffers of a build are released at its end.
   std::size_t bytes_total() const {
-    std::size_t b = bytes_of_tree() + h_.capacity() * sizeof(S) +
-                    (keys_.capacity() + tmp_.capacity()) * sizeof(KeyIndex);
+    std::size_t b =
+        bytes_of_tree() + h_.capacity() * sizeof(S) + (keys_.capacity() + tmp_.capacity()) * sizeof(KeyIndex);
     for (const auto& xd : x_) b += xd.capacity() * sizeof(S);
     return b;
   }

@@ -78,8 +78,9 @@ constexpr std::uint64_t compact_by_2(std::uint64_t v) {
 template <int D>
   requires ValidDim<D>
 constexpr std::uint64_t morton_encode(const std::array<std::uint64_t, D>& c) {
-  if constexpr (D == 1) return c[0] & ((1ULL << morton_bits<1>) - 1);
-  else if constexpr (D == 2) return detail::spread_by_1(c[0] & 0x7fffffffULL) | (detail::spread_by_1(c[1] & 0x7fffffffULL) << 1);
+  if constexpr (D == 1) return c[0] & ((1ULL << morton_bits<1>)-1);
+  else if constexpr (D == 2)
+    return detail::spread_by_1(c[0] & 0x7fffffffULL) | (detail::spread_by_1(c[1] & 0x7fffffffULL) << 1);
   else return detail::spread_by_2(c[0]) | (detail::spread_by_2(c[1]) << 1) | (detail::spread_by_2(c[2]) << 2);
 }
 

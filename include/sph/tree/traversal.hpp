@@ -60,8 +60,8 @@ S box_gap2(const TreeNode<D>& nd, const Vec<D, S>& s, const Vec<D, S>& qlo, cons
 /// Nothing is visited when the tree is empty or reach is not a number >= 0. `reach` must bound
 /// the distance from the query box at which descend can return true (it limits the images).
 template <int D, class S, class Descend, class Leaf>
-void traverse(const std::vector<TreeNode<D>>& nodes, const Box<D, S>& box, const Vec<D, S>& qlo,
-              const Vec<D, S>& qhi, S reach, Descend&& descend, Leaf&& leaf) {
+void traverse(const std::vector<TreeNode<D>>& nodes, const Box<D, S>& box, const Vec<D, S>& qlo, const Vec<D, S>& qhi,
+              S reach, Descend&& descend, Leaf&& leaf) {
   if (nodes.empty() || !(reach >= 0)) return;
   const TreeNode<D>& root = nodes[0];
   Vec<D, S> L;

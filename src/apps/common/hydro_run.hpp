@@ -41,6 +41,7 @@
 #include <vector>
 
 #include "cli.hpp"
+#include "engine/program_scenes.hpp"
 #include "progress.hpp"
 #include "sph/core/errors.hpp"
 #include "sph/integrate/diagnostics.hpp"
@@ -57,7 +58,6 @@
 #include "sph/scene.hpp"
 #include "sph/simulation.hpp"
 #include "sph/tree/octree.hpp"
-#include "engine/program_scenes.hpp"
 
 namespace sph::examples {
 
@@ -68,17 +68,17 @@ struct FlagError {
 
 struct HydroFlags {
   std::string kernel = "cubic";
-  std::optional<double> eta;     ///< default: per kernel (header comment)
+  std::optional<double> eta;  ///< default: per kernel (header comment)
   std::string viscosity = "monaghan";
-  double conductivity = 0;       ///< Price (2008) alpha_u; 0 = off
-  std::string conductivity_text; ///< as given: a number >= 0, true/on/yes (1) or false/off/no (0)
-  double xsph = 0;               ///< XSPH epsilon; 0 = off
+  double conductivity = 0;        ///< Price (2008) alpha_u; 0 = off
+  std::string conductivity_text;  ///< as given: a number >= 0, true/on/yes (1) or false/off/no (0)
+  double xsph = 0;                ///< XSPH epsilon; 0 = off
   double cfl = 0.3;
-  std::optional<double> t_end;   ///< default: per example
+  std::optional<double> t_end;  ///< default: per example
   double gamma = 5.0 / 3.0;
-  std::string out;               ///< default: output/<program>
+  std::string out;  ///< default: output/<program>
   int snapshots = 1;
-  int threads = 0;               ///< 0: OpenMP's default
+  int threads = 0;  ///< 0: OpenMP's default
   std::string restart;
 
   double eta_value() const {
@@ -99,9 +99,10 @@ inline void add_hydro_flags(CLI::App& app, HydroFlags& f, const std::string& pro
       ->capture_default_str();
   app.add_option("--eta", f.eta,
                  "h = eta (m/rho)^(1/D) (default: 1.2 cubic and gaussian, 1.45 wendland-c2, 1.8 wendland-c4)");
-  app.add_option("--viscosity", f.viscosity,
-                 "artificial viscosity: off | monaghan (alpha = 1, beta = 2) | switch (Cullen & Dehnen 2010) | balsara | "
-                 "morris-monaghan | cullen-dehnen")
+  app.add_option(
+         "--viscosity", f.viscosity,
+         "artificial viscosity: off | monaghan (alpha = 1, beta = 2) | switch (Cullen & Dehnen 2010) | balsara | "
+         "morris-monaghan | cullen-dehnen")
       ->check(CLI::IsMember({"off", "monaghan", "switch", "balsara", "morris-monaghan", "cullen-dehnen"}))
       ->capture_default_str();
   app.add_option("--conductivity", f.conductivity_text,
@@ -200,8 +201,8 @@ inline Physics physics_of(const HydroFlags& f, Physics base) {
   ph.viscosity = f.viscosity != "off";
   if (f.viscosity == "off" || f.viscosity == "monaghan") ph.viscosity_switch = ViscositySwitch::none;
   else if (f.viscosity == "switch")
-    ph.viscosity_switch =
-        base.viscosity_switch == ViscositySwitch::none ? ViscositySwitch::cullen_dehnen : base.viscosity_switch;
+    ph.viscosity_switch = base.viscosity_switch == ViscositySwitch::none ? ViscositySwitch::cullen_dehnen
+                                                                         : base.viscosity_switch;
   else if (f.viscosity == "balsara") ph.viscosity_switch = ViscositySwitch::balsara;
   else if (f.viscosity == "morris-monaghan") ph.viscosity_switch = ViscositySwitch::morris_monaghan;
   else if (f.viscosity == "cullen-dehnen") ph.viscosity_switch = ViscositySwitch::cullen_dehnen;
@@ -250,12 +251,9 @@ void print_scene(const char* program, const HydroFlags& f, std::size_t n) {
 template <class Scene>
 std::map<std::string, std::string> physics_flags(const HydroFlags& f) {
   auto num = [](double v) { return message(v); };  // 17 significant digits
-  return {{"Flags:--kernel", Scene::Kernel::name},
-          {"Flags:--eta", num(f.eta_value())},
-          {"Flags:--viscosity", f.viscosity},
-          {"Flags:--conductivity", num(f.conductivity)},
-          {"Flags:--xsph", num(f.xsph)},
-          {"Flags:--cfl", num(f.cfl)},
+  return {{"Flags:--kernel", Scene::Kernel::name}, {"Flags:--eta", num(f.eta_value())},
+          {"Flags:--viscosity", f.viscosity},      {"Flags:--conductivity", num(f.conductivity)},
+          {"Flags:--xsph", num(f.xsph)},           {"Flags:--cfl", num(f.cfl)},
           {"Flags:--gamma", num(f.gamma)}};
 }
 

@@ -11,8 +11,11 @@ namespace sph::examples {
 class Progress {
  public:
   explicit Progress(double t_end, double t_start = 0)
-      : t_end_(t_end), t_start_(t_start), tty_(isatty(fileno(stderr)) != 0),
-        start_(std::chrono::steady_clock::now()), last_draw_(start_) {}
+      : t_end_(t_end),
+        t_start_(t_start),
+        tty_(isatty(fileno(stderr)) != 0),
+        start_(std::chrono::steady_clock::now()),
+        last_draw_(start_) {}
 
   void update(long long step, double t, double dt) {
     const auto now = std::chrono::steady_clock::now();
@@ -26,15 +29,15 @@ class Progress {
       char bar[width + 1];
       for (int k = 0; k < width; ++k) bar[k] = k < filled ? '#' : '.';
       bar[width] = 0;
-      std::fprintf(stderr, "\r[%s] %5.1f%%  step %lld  t = %.4g  dt = %.3g  ETA %.0f s   ", bar, 100 * frac,
-                   step, t, dt, eta);
+      std::fprintf(stderr, "\r[%s] %5.1f%%  step %lld  t = %.4g  dt = %.3g  ETA %.0f s   ", bar, 100 * frac, step, t,
+                   dt, eta);
       if (frac >= 1) std::fputc('\n', stderr);
     } else {
       const int decile = static_cast<int>(frac * 10 + 1e-9);
       if (decile <= last_decile_) return;
       last_decile_ = decile;
-      std::fprintf(stderr, "%3d%%  step %lld  t = %.4g  dt = %.3g  elapsed %.1f s  ETA %.0f s\n", 10 * decile, step,
-                   t, dt, elapsed, eta);
+      std::fprintf(stderr, "%3d%%  step %lld  t = %.4g  dt = %.3g  elapsed %.1f s  ETA %.0f s\n", 10 * decile, step, t,
+                   dt, elapsed, eta);
     }
     std::fflush(stderr);
   }

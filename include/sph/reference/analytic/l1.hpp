@@ -9,8 +9,8 @@
 #include <cstddef>
 #include <string_view>
 
-#include "sph/reference/analytic/riemann.hpp"
 #include "sph/core/errors.hpp"
+#include "sph/reference/analytic/riemann.hpp"
 
 namespace sph::analytic {
 
@@ -18,8 +18,8 @@ namespace sph::analytic {
 /// and rows (e.g. particles.x.row(0)).
 template <class R>
 concept SampleRange = requires(const R& r) {
-  { r.size() };
-  { static_cast<double>(r[0]) };
+  {r.size()};
+  {static_cast<double>(r[0])};
 };
 
 namespace detail {
@@ -34,8 +34,7 @@ double sample_at(const R& r, std::size_t i) {
 }
 inline void check_window(double lo, double hi, std::string_view what) {
   if (!(lo < hi) || !std::isfinite(lo) || !std::isfinite(hi))
-    throw InputError(message("l1_error(", what, "): window needs finite lo < hi, got [", lo, ", ",
-                             hi, "]"));
+    throw InputError(message("l1_error(", what, "): window needs finite lo < hi, got [", lo, ", ", hi, "]"));
 }
 }  // namespace detail
 
@@ -43,13 +42,11 @@ inline void check_window(double lo, double hi, std::string_view what) {
 /// double -> double. Throws InputError if the sizes differ, the window is empty or malformed, or
 /// a value inside the window is not finite (naming the field `what` and the index).
 template <SampleRange XS, SampleRange FS, class Exact>
-double l1_error(const XS& x, const FS& f, Exact&& exact, double lo, double hi,
-                std::string_view what = "f") {
+double l1_error(const XS& x, const FS& f, Exact&& exact, double lo, double hi, std::string_view what = "f") {
   detail::check_window(lo, hi, what);
   const std::size_t n = detail::sample_count(x);
   if (detail::sample_count(f) != n)
-    throw InputError(message("l1_error(", what, "): ", n, " positions but ",
-                             detail::sample_count(f), " values"));
+    throw InputError(message("l1_error(", what, "): ", n, " positions but ", detail::sample_count(f), " values"));
   double sum = 0;
   std::size_t count = 0;
   for (std::size_t i = 0; i < n; ++i) {
@@ -57,16 +54,12 @@ double l1_error(const XS& x, const FS& f, Exact&& exact, double lo, double hi,
     if (std::isnan(xi)) throw InputError(message("l1_error(", what, "): position ", i, " is NaN"));
     if (xi < lo || xi > hi) continue;
     const double fi = detail::sample_at(f, i), ei = static_cast<double>(exact(xi));
-    if (!std::isfinite(fi))
-      throw InputError(message("l1_error(", what, "): value ", i, " at x = ", xi, " is ", fi));
-    if (!std::isfinite(ei))
-      throw InputError(message("l1_error(", what, "): exact value at x = ", xi, " is ", ei));
+    if (!std::isfinite(fi)) throw InputError(message("l1_error(", what, "): value ", i, " at x = ", xi, " is ", fi));
+    if (!std::isfinite(ei)) throw InputError(message("l1_error(", what, "): exact value at x = ", xi, " is ", ei));
     sum += std::abs(fi - ei);
     ++count;
   }
-  if (count == 0)
-    throw InputError(message("l1_error(", what, "): no sample point in the window [", lo, ", ",
-                             hi, "]"));
+  if (count == 0) throw InputError(message("l1_error(", what, "): no sample point in the window [", lo, ", ", hi, "]"));
   return sum / static_cast<double>(count);
 }
 
@@ -80,33 +73,28 @@ struct RiemannL1 {
 /// with the interface initially at x0, over lo <= x <= hi. Samples the exact solution once per
 /// point. Same errors as l1_error.
 template <SampleRange XS, SampleRange RS, SampleRange VS, SampleRange PS>
-RiemannL1 riemann_l1(const XS& x, const RS& rho, const VS& v, const PS& p,
-                     const ExactRiemann& exact, double t, double x0, double lo, double hi) {
+RiemannL1 riemann_l1(const XS& x, const RS& rho, const VS& v, const PS& p, const ExactRiemann& exact, double t,
+                     double x0, double lo, double hi) {
   detail::check_window(lo, hi, "rho, v, p");
   const std::size_t n = detail::sample_count(x);
-  if (detail::sample_count(rho) != n || detail::sample_count(v) != n ||
-      detail::sample_count(p) != n)
-    throw InputError(message("riemann_l1: ", n, " positions but ", detail::sample_count(rho),
-                             " rho, ", detail::sample_count(v), " v, ", detail::sample_count(p),
-                             " p values"));
+  if (detail::sample_count(rho) != n || detail::sample_count(v) != n || detail::sample_count(p) != n)
+    throw InputError(message("riemann_l1: ", n, " positions but ", detail::sample_count(rho), " rho, ",
+                             detail::sample_count(v), " v, ", detail::sample_count(p), " p values"));
   RiemannL1 e{0, 0, 0, 0};
   for (std::size_t i = 0; i < n; ++i) {
     const double xi = detail::sample_at(x, i);
     if (std::isnan(xi)) throw InputError(message("riemann_l1: position ", i, " is NaN"));
     if (xi < lo || xi > hi) continue;
-    const double ri = detail::sample_at(rho, i), vi = detail::sample_at(v, i),
-                 pi = detail::sample_at(p, i);
+    const double ri = detail::sample_at(rho, i), vi = detail::sample_at(v, i), pi = detail::sample_at(p, i);
     if (!std::isfinite(ri) || !std::isfinite(vi) || !std::isfinite(pi))
-      throw InputError(message("riemann_l1: point ", i, " at x = ", xi, " has rho = ", ri,
-                               ", v = ", vi, ", p = ", pi));
+      throw InputError(message("riemann_l1: point ", i, " at x = ", xi, " has rho = ", ri, ", v = ", vi, ", p = ", pi));
     const auto s = exact.at(xi, t, x0);
     e.rho += std::abs(ri - s.rho);
     e.v += std::abs(vi - s.v);
     e.p += std::abs(pi - s.p);
     ++e.n;
   }
-  if (e.n == 0)
-    throw InputError(message("riemann_l1: no sample point in the window [", lo, ", ", hi, "]"));
+  if (e.n == 0) throw InputError(message("riemann_l1: no sample point in the window [", lo, ", ", hi, "]"));
   const double inv = 1.0 / static_cast<double>(e.n);
   e.rho *= inv;
   e.v *= inv;

@@ -77,8 +77,8 @@ class ExactRiemann {
   /// then; the vacuum's edges are vacuum_front_left() and vacuum_front_right().
   double u_star() const {
     if (vacuum_)
-      throw Error(message("ExactRiemann::u_star: the solution contains vacuum (fronts at ",
-                          front_L_, " and ", front_R_, "), there is no star state"));
+      throw Error(message("ExactRiemann::u_star: the solution contains vacuum (fronts at ", front_L_, " and ", front_R_,
+                          "), there is no star state"));
     return u_star_;
   }
   /// True if the solution contains vacuum: an input state is vacuum or the states separate so
@@ -114,20 +114,18 @@ class ExactRiemann {
   /// initial data (the right state at x = x0).
   Sample at(double x, double t, double x0 = 0) const {
     if (!std::isfinite(x) || !std::isfinite(t) || !std::isfinite(x0) || t < 0)
-      throw InputError(message("ExactRiemann::at: need finite x, x0 and t >= 0, got x = ", x,
-                               ", t = ", t, ", x0 = ", x0));
+      throw InputError(
+          message("ExactRiemann::at: need finite x, x0 and t >= 0, got x = ", x, ", t = ", t, ", x0 = ", x0));
     if (t == 0) return x < x0 ? state(L_) : state(R_);
     return sample((x - x0) / t);
   }
 
   /// Speed of the left (right) shock; NaN if that wave is not a shock.
   double shock_speed_L() const {
-    return wave_L_ == Wave::shock ? L_.v - mass_flux(L_) / L_.rho
-                                  : std::numeric_limits<double>::quiet_NaN();
+    return wave_L_ == Wave::shock ? L_.v - mass_flux(L_) / L_.rho : std::numeric_limits<double>::quiet_NaN();
   }
   double shock_speed_R() const {
-    return wave_R_ == Wave::shock ? R_.v + mass_flux(R_) / R_.rho
-                                  : std::numeric_limits<double>::quiet_NaN();
+    return wave_R_ == Wave::shock ? R_.v + mass_flux(R_) / R_.rho : std::numeric_limits<double>::quiet_NaN();
   }
 
  private:
@@ -135,27 +133,22 @@ class ExactRiemann {
 
   void check_state(const Primitive& s, const char* side) const {
     if (!std::isfinite(s.rho) || !std::isfinite(s.v) || !std::isfinite(s.p))
-      throw InputError(message("ExactRiemann: ", side, " state is not finite (rho = ", s.rho,
-                               ", v = ", s.v, ", p = ", s.p, ")"));
+      throw InputError(
+          message("ExactRiemann: ", side, " state is not finite (rho = ", s.rho, ", v = ", s.v, ", p = ", s.p, ")"));
     if (s.rho < 0 || s.p < 0)
       throw InputError(message("ExactRiemann: ", side, " state has negative ",
-                               s.rho < 0 ? "density rho = " : "pressure p = ",
-                               s.rho < 0 ? s.rho : s.p));
+                               s.rho < 0 ? "density rho = " : "pressure p = ", s.rho < 0 ? s.rho : s.p));
     if (s.rho == 0 && s.p != 0)
-      throw InputError(message("ExactRiemann: ", side, " state has rho = 0 but p = ", s.p,
-                               " (a vacuum state needs rho = p = 0)"));
+      throw InputError(
+          message("ExactRiemann: ", side, " state has rho = 0 but p = ", s.p, " (a vacuum state needs rho = p = 0)"));
   }
 
-  double sound_speed(const Primitive& s) const {
-    return s.rho > 0 ? std::sqrt(g_ * s.p / s.rho) : 0.0;
-  }
+  double sound_speed(const Primitive& s) const { return s.rho > 0 ? std::sqrt(g_ * s.p / s.rho) : 0.0; }
   double z() const { return (g_ - 1) / (2 * g_); }
   double A(const Primitive& s) const { return 2 / ((g_ + 1) * s.rho); }
   double B(const Primitive& s) const { return (g_ - 1) / (g_ + 1) * s.p; }
   double mass_flux(const Primitive& s) const { return std::sqrt((p_star_ + B(s)) / A(s)); }
-  double star_sound_speed(const Primitive& s, double c) const {
-    return c * std::pow(p_star_ / s.p, z());
-  }
+  double star_sound_speed(const Primitive& s, double c) const { return c * std::pow(p_star_ / s.p, z()); }
 
   // f_K(p) and f_K'(p), Toro eqs. 4.6, 4.7 and 4.37.
   void pressure_function(double p, const Primitive& s, double c, double& f, double& df) const {
@@ -185,9 +178,7 @@ class ExactRiemann {
       wave_R_ = vacR ? Wave::none : Wave::rarefaction;
       // The single front is where the non-vacuum side's fan ends (eqs. 4.77, 4.80); both sides
       // vacuum: vacuum everywhere (fronts put at 0).
-      const double front = vacL && vacR ? 0.0
-                           : vacR       ? L_.v + 2 * cL_ / (g_ - 1)
-                                        : R_.v - 2 * cR_ / (g_ - 1);
+      const double front = vacL && vacR ? 0.0 : vacR ? L_.v + 2 * cL_ / (g_ - 1) : R_.v - 2 * cR_ / (g_ - 1);
       front_L_ = front_R_ = front;
       p_star_ = 0;
       u_star_ = rho_sL_ = rho_sR_ = nan_;
@@ -210,8 +201,7 @@ class ExactRiemann {
     for (int k = 0; f_total(hi, df) <= 0; ++k) {
       lo = hi;
       hi *= 4;
-      if (k > 2000 || !std::isfinite(hi))
-        throw Error("ExactRiemann: could not bracket the star pressure");
+      if (k > 2000 || !std::isfinite(hi)) throw Error("ExactRiemann: could not bracket the star pressure");
     }
     // Start: the two-rarefaction guess (eq. 4.46) when both pressures are positive, else the
     // middle of the bracket.
@@ -237,8 +227,8 @@ class ExactRiemann {
         break;
     }
     if (iterations_ > max_iter)
-      throw Error(message("ExactRiemann: star pressure did not converge in ", max_iter,
-                          " iterations (last p = ", p, ")"));
+      throw Error(
+          message("ExactRiemann: star pressure did not converge in ", max_iter, " iterations (last p = ", p, ")"));
     p_star_ = p;
     double fl, fr;
     pressure_function(p, L_, cL_, fl, df);
@@ -247,15 +237,11 @@ class ExactRiemann {
     const double r = (g_ - 1) / (g_ + 1);
     wave_L_ = p > L_.p ? Wave::shock : Wave::rarefaction;
     wave_R_ = p > R_.p ? Wave::shock : Wave::rarefaction;
-    rho_sL_ = wave_L_ == Wave::shock ? L_.rho * (p + r * L_.p) / (r * p + L_.p)
-                                     : L_.rho * std::pow(p / L_.p, 1 / g_);
-    rho_sR_ = wave_R_ == Wave::shock ? R_.rho * (p + r * R_.p) / (r * p + R_.p)
-                                     : R_.rho * std::pow(p / R_.p, 1 / g_);
+    rho_sL_ = wave_L_ == Wave::shock ? L_.rho * (p + r * L_.p) / (r * p + L_.p) : L_.rho * std::pow(p / L_.p, 1 / g_);
+    rho_sR_ = wave_R_ == Wave::shock ? R_.rho * (p + r * R_.p) / (r * p + R_.p) : R_.rho * std::pow(p / R_.p, 1 / g_);
   }
 
-  Sample state(const Primitive& s) const {
-    return {s.rho, s.v, s.p, s.rho > 0 ? s.p / ((g_ - 1) * s.rho) : 0.0};
-  }
+  Sample state(const Primitive& s) const { return {s.rho, s.v, s.p, s.rho > 0 ? s.p / ((g_ - 1) * s.rho) : 0.0}; }
   Sample star(double rho) const { return state({rho, u_star_, p_star_}); }
 
   // Inside the left fan (Toro eq. 4.56) and the right fan (eq. 4.63).

@@ -36,8 +36,8 @@
 //   d3 = D (3-g) + 2 (g-1),  P = 2 + D (g-1),  Q = 2 (g-1) + D
 // (algebra checked symbolically) is evaluated as kappa ln x3 + 2 mu log1p(z)/z, z = (2 - g) mu,
 // which is regular and free of cancellation for every g, g = 2 included.
-#include <array>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -99,8 +99,7 @@ class SedovTaylor {
  private:
   // Validates the arguments, returns the similarity solution's parameters.
   static std::pair<int, double> checked(int dim, double gamma, double E, double rho0) {
-    if (dim < 1 || dim > 3)
-      throw InputError(message("SedovTaylor: dimension must be 1, 2 or 3, got ", dim));
+    if (dim < 1 || dim > 3) throw InputError(message("SedovTaylor: dimension must be 1, 2 or 3, got ", dim));
     if (!std::isfinite(gamma) || !(gamma > 1))
       throw InputError(message("SedovTaylor: gamma must be finite and > 1, got ", gamma));
     if (dim == 3 && !(gamma < 7))
@@ -110,8 +109,7 @@ class SedovTaylor {
     if (!std::isfinite(E) || !(E > 0))
       throw InputError(message("SedovTaylor: blast energy E must be finite and > 0, got ", E));
     if (!std::isfinite(rho0) || !(rho0 > 0))
-      throw InputError(message("SedovTaylor: ambient density rho0 must be finite and > 0, got ",
-                               rho0));
+      throw InputError(message("SedovTaylor: ambient density rho0 must be finite and > 0, got ", rho0));
     return {dim, gamma};
   }
   void check_time(double t, const char* what) const {
@@ -175,16 +173,14 @@ class SedovTaylor {
     // Phi = a4 ln x3 + a5 ln x4 in its regular form (see the header comment).
     double Phi(double eps, double lx3) const {
       const double jp2 = D_ + 2;
-      const double mu = D_ * (eps * g_ * (g_ + 1) * jp2 - 2 * (g_ - 1)) /
-                        (d3_ * (2 * (g_ - 1) - eps * g_ * jp2));
+      const double mu = D_ * (eps * g_ * (g_ + 1) * jp2 - 2 * (g_ - 1)) / (d3_ * (2 * (g_ - 1) - eps * g_ * jp2));
       const double z = (2 - g_) * mu;
       const double log1p_over_z = z == 0 ? 1.0 : std::log1p(z) / z;
       return kappa_ * lx3 + 2 * mu * log1p_over_z;
     }
     // lambda -> 0 is V -> V0: f, g -> 0 and h to its finite central value.
     Shape centre() const {
-      const double lx1 = std::log(a_ * V0_), lx3 = std::log(d_ * one_minus_eV0_),
-                   lx4 = std::log(b_ * (g_ - 1) / g_);
+      const double lx1 = std::log(a_ * V0_), lx3 = std::log(d_ * one_minus_eV0_), lx4 = std::log(b_ * (g_ - 1) / g_);
       return {0, 0, std::exp(a0_ * D_ * lx1 + Phi(0, lx3) - 2 * a1_ * lx3 + lx4)};
     }
     // The u with ln lambda(u) = target <= 0: Newton on ln lambda, kept in a bracket. Near the
@@ -212,10 +208,10 @@ class SedovTaylor {
     // alpha = 8 S_D I/((g^2 - 1)(D+2)^2), I = int (g f^2 + h) lambda^D dln(lambda)/du du,
     // integrated in u from where lambda^D < 1e-22 to u2 by 8-point Gauss-Legendre panels.
     double energy_constant() const {
-      static constexpr std::array<double, 4> x = {0.1834346424956498, 0.5255324099163290,
-                                                  0.7966664774136267, 0.9602898564975363};
-      static constexpr std::array<double, 4> w = {0.3626837833783620, 0.3137066458778873,
-                                                  0.2223810344533745, 0.1012285362903763};
+      static constexpr std::array<double, 4> x = {0.1834346424956498, 0.5255324099163290, 0.7966664774136267,
+                                                  0.9602898564975363};
+      static constexpr std::array<double, 4> w = {0.3626837833783620, 0.3137066458778873, 0.2223810344533745,
+                                                  0.1012285362903763};
       const double beta = -a2_;
       const double umin = u2_ - 22 * std::log(10.0) / (beta * D_) - 1;
       const int panels = 400;
@@ -223,8 +219,7 @@ class SedovTaylor {
       double I = 0;
       auto integrand = [&](double u) {
         const Point p = at(u);
-        return (std::exp(p.lng + 2 * p.lnf) + std::exp(p.lnh)) * std::exp(D_ * p.lnlam) *
-               p.dlnlam_du;
+        return (std::exp(p.lng + 2 * p.lnf) + std::exp(p.lnh)) * std::exp(D_ * p.lnlam) * p.dlnlam_du;
       };
       for (int k = 0; k < panels; ++k) {
         const double mid = umin + (2 * k + 1) * hw;

@@ -36,11 +36,11 @@ struct Boundaries {
 
   void validate(Index cells, Index ghosts) const {
     if ((left == Boundary::periodic) != (right == Boundary::periodic))
-      throw InputError(message("boundaries: periodic must be set on both sides, got left ",
-                               to_string(left), ", right ", to_string(right)));
+      throw InputError(message("boundaries: periodic must be set on both sides, got left ", to_string(left), ", right ",
+                               to_string(right)));
     if (cells < ghosts)
-      throw InputError(message("boundaries: ", cells, " cells, need at least ", ghosts,
-                               " for this scheme's ", ghosts, " ghost cells"));
+      throw InputError(message("boundaries: ", cells, " cells, need at least ", ghosts, " for this scheme's ", ghosts,
+                               " ghost cells"));
   }
 };
 

@@ -30,8 +30,8 @@ class Godunov : public Scheme<Godunov> {
   static constexpr double default_cfl = 0.8;
   static constexpr Index ghosts = 2;
 
-  explicit Godunov(State s, Boundaries bc = {}, StepControl control = {},
-                   RiemannFlux flux = RiemannFlux::hllc, Limiter limiter = Limiter::van_leer)
+  explicit Godunov(State s, Boundaries bc = {}, StepControl control = {}, RiemannFlux flux = RiemannFlux::hllc,
+                   Limiter limiter = Limiter::van_leer)
       : Scheme(std::move(s), bc, control, "godunov", ghosts, default_cfl), flux_kind_(flux), limiter_(limiter) {
     const Index m = state_.size() + 2 * ghosts;
     ext_.resize(m);
@@ -59,11 +59,9 @@ class Godunov : public Scheme<Godunov> {
     fill_ghosts(ext_, ghosts, bc_);
     // Steps 1-3 for ext cells 1..m-2 (the faces of the interior need cells ghosts-1..ghosts+n).
     for (Index k = 1; k + 1 < m; ++k) {
-      const Primitive a = to_primitive(ext_[k - 1], g), w = to_primitive(ext_[k], g),
-                      b = to_primitive(ext_[k + 1], g);
+      const Primitive a = to_primitive(ext_[k - 1], g), w = to_primitive(ext_[k], g), b = to_primitive(ext_[k + 1], g);
       const Primitive d{limited_slope(limiter_, w.rho - a.rho, b.rho - w.rho),
-                        limited_slope(limiter_, w.v - a.v, b.v - w.v),
-                        limited_slope(limiter_, w.p - a.p, b.p - w.p)};
+                        limited_slope(limiter_, w.v - a.v, b.v - w.v), limited_slope(limiter_, w.p - a.p, b.p - w.p)};
       const Primitive wl{w.rho - 0.5 * d.rho, w.v - 0.5 * d.v, w.p - 0.5 * d.p};
       const Primitive wr{w.rho + 0.5 * d.rho, w.v + 0.5 * d.v, w.p + 0.5 * d.p};
       bool ok = wl.rho > 0 && wl.p > 0 && wr.rho > 0 && wr.p > 0;
@@ -76,8 +74,7 @@ class Godunov : public Scheme<Godunov> {
       if (!ok) left_[k] = right_[k] = w;  // first order in this cell for this step
     }
     // Face f (left face of interior cell f) lies between ext cells ghosts-1+f and ghosts+f.
-    for (Index f = 0; f <= n; ++f)
-      flux_[f] = riemann_flux(flux_kind_, right_[ghosts - 1 + f], left_[ghosts + f], g);
+    for (Index f = 0; f <= n; ++f) flux_[f] = riemann_flux(flux_kind_, right_[ghosts - 1 + f], left_[ghosts + f], g);
     for (Index i = 0; i < n; ++i) state_.u[i] -= r * (flux_[i + 1] - flux_[i]);
   }
 

@@ -29,8 +29,7 @@ class LaxWendroff : public Scheme<LaxWendroff> {
   /// Lapidus coefficient used unless another is given.
   static constexpr double default_viscosity = 1.0;
 
-  explicit LaxWendroff(State s, Boundaries bc = {}, StepControl control = {},
-                       double viscosity = default_viscosity)
+  explicit LaxWendroff(State s, Boundaries bc = {}, StepControl control = {}, double viscosity = default_viscosity)
       : Scheme(std::move(s), bc, control, "lax-wendroff", ghosts, default_cfl), nu_(viscosity) {
     if (!std::isfinite(viscosity) || viscosity < 0)
       throw InputError(message("lax-wendroff: viscosity must be finite and >= 0, got ", viscosity));

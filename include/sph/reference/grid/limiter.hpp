@@ -38,8 +38,7 @@ inline double limited_slope(Limiter l, double a, double b) {
   if (a * b <= 0) return 0;
   switch (l) {
     case Limiter::minmod: return std::abs(a) < std::abs(b) ? a : b;
-    case Limiter::mc:
-      return std::copysign(std::min({2 * std::abs(a), 2 * std::abs(b), 0.5 * std::abs(a + b)}), a);
+    case Limiter::mc: return std::copysign(std::min({2 * std::abs(a), 2 * std::abs(b), 0.5 * std::abs(a + b)}), a);
     default: return 2 * a * b / (a + b);
   }
 }

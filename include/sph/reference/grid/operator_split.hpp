@@ -75,11 +75,9 @@ class OperatorSplit : public Scheme<OperatorSplit> {
   /// fraction of its total takes the separately transported internal energy instead.
   static constexpr double dual_energy_eta = 1e-3;
 
-  explicit OperatorSplit(State s, Boundaries bc = {}, StepControl control = {},
-                         double viscosity = default_viscosity,
+  explicit OperatorSplit(State s, Boundaries bc = {}, StepControl control = {}, double viscosity = default_viscosity,
                          EnergyTransport transport = EnergyTransport::total)
-      : Scheme(std::move(s), bc, control, "operator-split", ghosts, default_cfl), C_(viscosity),
-        transport_(transport) {
+      : Scheme(std::move(s), bc, control, "operator-split", ghosts, default_cfl), C_(viscosity), transport_(transport) {
     if (!std::isfinite(viscosity) || viscosity < 0)
       throw InputError(message("operator-split: viscosity must be finite and >= 0, got ", viscosity));
     const Index n = state_.size(), m = n + 2 * ghosts;
@@ -92,15 +90,12 @@ class OperatorSplit : public Scheme<OperatorSplit> {
       e_[ghosts + i] = w.p / (state_.gamma - 1);
     }
     // Edge velocities: the mean of the two cells; boundary edges from the boundary condition.
-    for (Index k = 1; k < n; ++k)
-      v_[ghosts + k] = 0.5 * (state_.primitive(k - 1).v + state_.primitive(k).v);
+    for (Index k = 1; k < n; ++k) v_[ghosts + k] = 0.5 * (state_.primitive(k - 1).v + state_.primitive(k).v);
     const double v_first = state_.primitive(0).v, v_last = state_.primitive(n - 1).v;
     v_[ghosts] = bc_.left == Boundary::reflective ? 0.0
                  : bc_.left == Boundary::periodic ? 0.5 * (v_first + v_last)
                                                   : v_first;
-    v_[ghosts + n] = bc_.right == Boundary::reflective ? 0.0
-                     : bc_.right == Boundary::periodic ? v_[ghosts]
-                                                       : v_last;
+    v_[ghosts + n] = bc_.right == Boundary::reflective ? 0.0 : bc_.right == Boundary::periodic ? v_[ghosts] : v_last;
     fill_all_ghosts();
     sync_state();
   }
@@ -163,8 +158,7 @@ class OperatorSplit : public Scheme<OperatorSplit> {
   }
   static void slopes(const std::vector<double>& q, std::vector<double>& D) {
     D.assign(q.size(), 0);
-    for (Index i = 1; i + 1 < q.size(); ++i)
-      D[i] = limited_slope(Limiter::van_leer, q[i] - q[i - 1], q[i + 1] - q[i]);
+    for (Index i = 1; i + 1 < q.size(); ++i) D[i] = limited_slope(Limiter::van_leer, q[i] - q[i - 1], q[i + 1] - q[i]);
   }
 
   void advect(double dt) {
@@ -263,7 +257,7 @@ class OperatorSplit : public Scheme<OperatorSplit> {
 
   double C_;
   EnergyTransport transport_;
-  std::vector<double> rho_, e_, v_;                                // the scheme's variables
+  std::vector<double> rho_, e_, v_;  // the scheme's variables
   std::vector<double> v_old_, eps_, int_, Drho_, Deps_, Dint_, Dv_, mass_, energy_, internal_, mom_, s_,
       pq_;  // work arrays
 };

@@ -18,8 +18,8 @@
 #include <cmath>
 #include <string>
 
-#include "sph/reference/analytic/riemann.hpp"
 #include "sph/core/errors.hpp"
+#include "sph/reference/analytic/riemann.hpp"
 #include "sph/reference/grid/state.hpp"
 
 namespace sph::grid {
@@ -36,12 +36,9 @@ inline RiemannFlux riemann_flux_from_string(const std::string& s) {
 
 inline Conserved hllc_flux(const Primitive& L, const Primitive& R, double g) {
   const double cL = sound_speed(L, g), cR = sound_speed(R, g);
-  const double p_pvrs =
-      0.5 * (L.p + R.p) - 0.125 * (R.v - L.v) * (L.rho + R.rho) * (cL + cR);
+  const double p_pvrs = 0.5 * (L.p + R.p) - 0.125 * (R.v - L.v) * (L.rho + R.rho) * (cL + cR);
   const double ps = std::max(0.0, p_pvrs);
-  auto q = [g, ps](const Primitive& w) {
-    return ps <= w.p ? 1.0 : std::sqrt(1 + (g + 1) / (2 * g) * (ps / w.p - 1));
-  };
+  auto q = [g, ps](const Primitive& w) { return ps <= w.p ? 1.0 : std::sqrt(1 + (g + 1) / (2 * g) * (ps / w.p - 1)); };
   const double SL = L.v - cL * q(L), SR = R.v + cR * q(R);
   const Conserved FL = euler_flux(L, g);
   if (SL >= 0) return FL;

@@ -34,12 +34,13 @@ struct StepControl {
 
   void validate() const {
     if (fixed_dt == 0 && cfl != 0 && !(cfl > 0 && cfl < 1))
-      throw InputError(message("StepControl: cfl must satisfy 0 < cfl < 1 ((|v| + c) dt/dx < 1), "
-                               "got ", cfl, " (force a fixed dt to step beyond it)"));
+      throw InputError(
+          message("StepControl: cfl must satisfy 0 < cfl < 1 ((|v| + c) dt/dx < 1), "
+                  "got ",
+                  cfl, " (force a fixed dt to step beyond it)"));
     if (!(fixed_dt >= 0) || !std::isfinite(fixed_dt))
       throw InputError(message("StepControl: fixed_dt must be finite and >= 0, got ", fixed_dt));
-    if (!(growth_limit > 1))
-      throw InputError(message("StepControl: growth_limit must be > 1, got ", growth_limit));
+    if (!(growth_limit > 1)) throw InputError(message("StepControl: growth_limit must be > 1, got ", growth_limit));
     if (max_steps < 1) throw InputError(message("StepControl: max_steps must be >= 1"));
   }
 };
@@ -74,15 +75,14 @@ class Scheme {
     std::int64_t taken = 0;
     while (time_ < t_end) {
       if (++taken > control_.max_steps)
-        throw InstabilityError(message(name_, ": ", control_.max_steps, " steps did not reach t = ",
-                                       t_end, " (t = ", time_, ", last dt = ", last_dt_, ")"));
+        throw InstabilityError(message(name_, ": ", control_.max_steps, " steps did not reach t = ", t_end,
+                                       " (t = ", time_, ", last dt = ", last_dt_, ")"));
       step_by(t_end - time_);
     }
   }
 
  protected:
-  Scheme(State s, Boundaries bc, StepControl control, const char* name, Index ghosts,
-         double default_cfl)
+  Scheme(State s, Boundaries bc, StepControl control, const char* name, Index ghosts, double default_cfl)
       : state_(std::move(s)), bc_(bc), control_(control), name_(name) {
     state_.validate(name);
     bc_.validate(state_.size(), ghosts);
@@ -126,8 +126,8 @@ class Scheme {
     double dt = control_.fixed_dt;
     if (dt == 0) {
       if (!std::isfinite(S) || !(S > 0))
-        throw InstabilityError(message(name_, ": step ", steps_ + 1, " (t = ", time_,
-                                       "): signal speed ", S, " gives no time step"));
+        throw InstabilityError(
+            message(name_, ": step ", steps_ + 1, " (t = ", time_, "): signal speed ", S, " gives no time step"));
       dt = control_.cfl * state_.grid.dx() / S;
     }
     if (dt >= dt_max * (1 - 1e-12)) dt = dt_max;  // land on the target, no sliver step after
@@ -154,9 +154,9 @@ class Scheme {
       else if (!(w.rho > 0)) what = "density (non-positive)", value = w.rho;
       else if (!(w.p > 0) || !std::isfinite(w.p)) what = "pressure (non-positive)", value = w.p;
       if (what)
-        throw InstabilityError(message(name_, ": step ", steps_, " (t = ", time_, ", dt = ", last_dt_,
-                                       ", Courant ", courant_, "): cell ", i, " (x = ",
-                                       state_.grid.centre(i), "): ", what, " = ", value));
+        throw InstabilityError(message(name_, ": step ", steps_, " (t = ", time_, ", dt = ", last_dt_, ", Courant ",
+                                       courant_, "): cell ", i, " (x = ", state_.grid.centre(i), "): ", what, " = ",
+                                       value));
     }
     growth_ = 0;
     int worst = 0;
@@ -169,12 +169,10 @@ class Scheme {
       }
     max_growth_ = std::max(max_growth_, growth_);
     if (growth_ > control_.growth_limit)
-      throw InstabilityError(message(name_, ": step ", steps_, " (t = ", time_, ", dt = ", last_dt_,
-                                     ", Courant ", courant_, "): cell ", cell, " (x = ",
-                                     state_.grid.centre(cell), "): the ", names[worst],
-                                     " deviation grew to ", growth_,
-                                     " times its initial amplitude (limit ", control_.growth_limit,
-                                     ")"));
+      throw InstabilityError(message(name_, ": step ", steps_, " (t = ", time_, ", dt = ", last_dt_, ", Courant ",
+                                     courant_, "): cell ", cell, " (x = ", state_.grid.centre(cell), "): the ",
+                                     names[worst], " deviation grew to ", growth_,
+                                     " times its initial amplitude (limit ", control_.growth_limit, ")"));
   }
 
   const char* name_;

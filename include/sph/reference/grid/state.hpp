@@ -10,9 +10,9 @@
 #include <functional>
 #include <vector>
 
-#include "sph/reference/analytic/riemann.hpp"
 #include "sph/core/errors.hpp"
 #include "sph/core/types.hpp"
+#include "sph/reference/analytic/riemann.hpp"
 
 namespace sph::grid {
 
@@ -54,9 +54,7 @@ inline Conserved euler_flux(const Primitive& w, double gamma) {
   const double e = w.p / (gamma - 1) + 0.5 * w.rho * w.v * w.v;
   return {w.rho * w.v, w.rho * w.v * w.v + w.p, (e + w.p) * w.v};
 }
-inline Conserved euler_flux(const Conserved& u, double gamma) {
-  return euler_flux(to_primitive(u, gamma), gamma);
-}
+inline Conserved euler_flux(const Conserved& u, double gamma) { return euler_flux(to_primitive(u, gamma), gamma); }
 
 /// N equal cells on [lo, hi].
 struct Grid {
@@ -86,9 +84,15 @@ struct State {
     for (Index i = 0; i < size(); ++i) x[i] = grid.centre(i);
     return x;
   }
-  std::vector<double> density() const { return column([](const Primitive& w) { return w.rho; }); }
-  std::vector<double> velocity() const { return column([](const Primitive& w) { return w.v; }); }
-  std::vector<double> pressure() const { return column([](const Primitive& w) { return w.p; }); }
+  std::vector<double> density() const {
+    return column([](const Primitive& w) { return w.rho; });
+  }
+  std::vector<double> velocity() const {
+    return column([](const Primitive& w) { return w.v; });
+  }
+  std::vector<double> pressure() const {
+    return column([](const Primitive& w) { return w.p; });
+  }
   /// Specific internal energy eps = p / ((gamma - 1) rho).
   std::vector<double> internal_energy() const {
     const double g = gamma;
@@ -111,10 +115,9 @@ struct State {
       throw InputError(message(who, ": ", u.size(), " cells of data for a grid of ", grid.cells));
     for (Index i = 0; i < size(); ++i) {
       const Primitive w = primitive(i);
-      if (!std::isfinite(w.rho) || !std::isfinite(w.v) || !std::isfinite(w.p) || !(w.rho > 0) ||
-          !(w.p > 0))
-        throw InputError(message(who, ": cell ", i, " (x = ", grid.centre(i), ") has rho = ", w.rho,
-                                 ", v = ", w.v, ", p = ", w.p, " (need finite values, rho > 0, p > 0)"));
+      if (!std::isfinite(w.rho) || !std::isfinite(w.v) || !std::isfinite(w.p) || !(w.rho > 0) || !(w.p > 0))
+        throw InputError(message(who, ": cell ", i, " (x = ", grid.centre(i), ") has rho = ", w.rho, ", v = ", w.v,
+                                 ", p = ", w.p, " (need finite values, rho > 0, p > 0)"));
     }
   }
 
@@ -128,8 +131,7 @@ struct State {
 };
 
 /// The state w(x) sampled at the cell centres.
-inline State state_from(const Grid& grid, double gamma,
-                        const std::function<Primitive(double)>& w) {
+inline State state_from(const Grid& grid, double gamma, const std::function<Primitive(double)>& w) {
   grid.validate();
   State s{grid, gamma, std::vector<Conserved>(grid.cells)};
   for (Index i = 0; i < grid.cells; ++i) s.u[i] = to_conserved(w(grid.centre(i)), gamma);
@@ -138,8 +140,7 @@ inline State state_from(const Grid& grid, double gamma,
 }
 
 /// A Riemann problem: cells whose centre lies left of x0 hold `left`, the others `right`.
-inline State riemann_state(const Primitive& left, const Primitive& right, double x0,
-                           const Grid& grid, double gamma) {
+inline State riemann_state(const Primitive& left, const Primitive& right, double x0, const Grid& grid, double gamma) {
   if (!std::isfinite(x0)) throw InputError(message("riemann_state: interface x0 = ", x0));
   return state_from(grid, gamma, [&](double x) { return x < x0 ? left : right; });
 }
