@@ -146,7 +146,10 @@ TEST_CASE("order_along_curve: a permutation to non-decreasing keys, stable, the 
     // perm is a permutation of 0 .. n-1
     std::vector<sph::Index> sorted = perm;
     std::sort(sorted.begin(), sorted.end());
-    for (std::size_t k = 0; k < n; ++k) REQUIRE(sorted[k] == k);
+    // (one assertion per condition, not per particle: 300000 Catch assertions are slow)
+    std::size_t misplaced = 0;
+    for (std::size_t k = 0; k < n; ++k) misplaced += sorted[k] != k;
+    REQUIRE(misplaced == 0);
     bool moved_whole = true, ordered = true, stable = true;
     for (std::size_t k = 0; k < n; ++k) {
       const auto kk = Eigen::Index(k), o = Eigen::Index(perm[k]);
@@ -165,7 +168,9 @@ TEST_CASE("order_along_curve: a permutation to non-decreasing keys, stable, the 
     // Already in curve order: the identity, and the store is left as it is.
     const Store3 again = p;
     const auto perm2 = sph::order_along_curve(p, box);
-    for (std::size_t k = 0; k < n; ++k) REQUIRE(perm2[k] == k);
+    std::size_t moved = 0;
+    for (std::size_t k = 0; k < n; ++k) moved += perm2[k] != k;
+    REQUIRE(moved == 0);
     REQUIRE(p.id == again.id);
     REQUIRE(p.x == again.x);
   }
