@@ -1,5 +1,5 @@
 # Every *.cpp here is one program of the same name, linked with sph::sph (and sph::io when the
-# source contains the line  // needs: io).
+# source contains the line  // needs: io; the command line with  cli; nanoflann).
 file(GLOB _sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 foreach(src IN LISTS _sources)
   get_filename_component(name ${src} NAME_WE)
@@ -15,8 +15,7 @@ foreach(src IN LISTS _sources)
     target_link_libraries(${name} PRIVATE sph::io)
   endif()
   if("cli" IN_LIST needs)
-    find_package(CLI11 REQUIRED)
-    target_link_libraries(${name} PRIVATE CLI11::CLI11)
+    target_link_libraries(${name} PRIVATE sph_command_line)
   endif()
   if("nanoflann" IN_LIST needs)
     find_package(nanoflann REQUIRED)

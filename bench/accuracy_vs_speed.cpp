@@ -28,7 +28,7 @@
 // (7.5e-4), C4 eta = 1.7 (5.3e-4). At the M4 standard deviation instead (eta = 0.82, 0.94, 1.12)
 // the biases are 3e-3, 2e-2 and 6e-3 and the density error stops converging at about that level
 // (measured: Gaussian L1(rho) 2.1e-3, C2 1.5e-2 at N = 3456 and 216; bench/README.md).
-#include <CLI/CLI.hpp>
+#include "common/command_line.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -258,25 +258,22 @@ auto median_run(int repeats, Run&& run) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"Accuracy against speed on Sod's shock tube: grid schemes and SPH variants", "accuracy_vs_speed"};
+  sph::examples::CommandLine cl{"Accuracy against speed on Sod's shock tube: grid schemes and SPH variants",
+                               "accuracy_vs_speed"};
   std::string out = ".", only, plot_script;
   bool quick = false, no_plot = false, sedov = false;
   std::vector<int> sedov_n{16, 24, 32};
   int repeats = 3;
-  app.add_option("--out", out, "output directory (created if missing)")->capture_default_str();
-  app.add_flag("--quick", quick, "3 resolutions of one method per family (CI)");
-  app.add_option("--repeats", repeats, "runs per point; the median wall time is reported (>= 1)")
-      ->capture_default_str();
-  app.add_option("--only", only, "run only the methods whose name contains one of these comma-separated texts");
-  app.add_flag("--no-plot", no_plot, "do not call the plotting script");
-  app.add_flag("--sedov", sedov, "also run the 3-D Sedov blast with the SPH variants (slow)");
-  app.add_option("--sedov-n", sedov_n, "lattice sizes n (n^3 particles) for --sedov")->delimiter(',');
-  app.add_option("--plot-script", plot_script, "path of plot_accuracy_vs_speed.py (default: next to this source)");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
-  }
+  cl.add("--out", out, "output directory (created if missing)").show_default();
+  cl.flag("--quick", quick, "3 resolutions of one method per family (CI)");
+  cl.add("--repeats", repeats, "runs per point; the median wall time is reported (>= 1)")
+      .show_default();
+  cl.add("--only", only, "run only the methods whose name contains one of these comma-separated texts");
+  cl.flag("--no-plot", no_plot, "do not call the plotting script");
+  cl.flag("--sedov", sedov, "also run the 3-D Sedov blast with the SPH variants (slow)");
+  cl.add("--sedov-n", sedov_n, "lattice sizes n (n^3 particles) for --sedov").delimiter(',');
+  cl.add("--plot-script", plot_script, "path of plot_accuracy_vs_speed.py (default: next to this source)");
+  if (auto exit_code = cl.parse(argc, argv)) return *exit_code;
   if (repeats < 1) {
     std::fprintf(stderr, "accuracy_vs_speed: error: --repeats: must be >= 1, got %d\n", repeats);
     return 2;

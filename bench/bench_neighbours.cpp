@@ -31,7 +31,7 @@
 #include <string>
 #include <vector>
 
-#include <CLI/CLI.hpp>
+#include "common/command_line.hpp"
 #include <nanoflann.hpp>
 #ifdef _OPENMP
 #include <omp.h>
@@ -505,7 +505,7 @@ void print_table(const std::vector<Row>& rows) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"Neighbour search: octree vs nanoflann vs cell-linked list (3-D, double)"};
+  sph::examples::CommandLine cl{"Neighbour search: octree vs nanoflann vs cell-linked list (3-D, double)", "bench_neighbours"};
   std::vector<double> ns{1e4, 1e5, 1e6};
   std::vector<std::string> dists{"uniform", "plummer"};
   std::vector<int> threads{1, 2};
@@ -513,20 +513,20 @@ int main(int argc, char** argv) {
   double neighbours = 57;
   std::size_t bucket = sph::Octree<3>::default_bucket_size, group = sph::Octree<3>::default_group_size, leaf = 10;
   std::uint64_t seed = 1;
-  app.add_option("--n", ns, "particle counts")->delimiter(',');
-  app.add_option("--dist", dists, "uniform and/or plummer")
-      ->delimiter(',')
-      ->check(CLI::IsMember({"uniform", "plummer"}));
-  app.add_option("--threads", threads, "OpenMP thread counts")->delimiter(',');
-  app.add_option("--neighbours", neighbours, "mean number of neighbours within 2h");
-  app.add_option("--codes", codes, "which codes to run")
-      ->delimiter(',')
-      ->check(CLI::IsMember({"ours", "nanoflann", "nanoflann-random", "cell-list", "ours-symmetric"}));
-  app.add_option("--bucket", bucket, "octree leaf bucket size");
-  app.add_option("--group", group, "octree query group size");
-  app.add_option("--leaf", leaf, "nanoflann leaf size");
-  app.add_option("--seed", seed, "random seed");
-  CLI11_PARSE(app, argc, argv);
+  cl.add("--n", ns, "particle counts").delimiter(',');
+  cl.add("--dist", dists, "uniform and/or plummer")
+      .delimiter(',')
+      .choices({"uniform", "plummer"});
+  cl.add("--threads", threads, "OpenMP thread counts").delimiter(',');
+  cl.add("--neighbours", neighbours, "mean number of neighbours within 2h");
+  cl.add("--codes", codes, "which codes to run")
+      .delimiter(',')
+      .choices({"ours", "nanoflann", "nanoflann-random", "cell-list", "ours-symmetric"});
+  cl.add("--bucket", bucket, "octree leaf bucket size");
+  cl.add("--group", group, "octree query group size");
+  cl.add("--leaf", leaf, "nanoflann leaf size");
+  cl.add("--seed", seed, "random seed");
+  if (auto exit_code = cl.parse(argc, argv)) return *exit_code;
 
   std::vector<Row> all;
   for (const std::string& dist : dists)

@@ -43,7 +43,7 @@
 #include <string>
 #include <vector>
 
-#include <CLI/CLI.hpp>
+#include "common/command_line.hpp"
 #ifdef _OPENMP
 #include <omp.h>
 #endif
@@ -194,34 +194,30 @@ int measure(const Config& c) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"Time per particle per SPH step: 3-D periodic box, cubic spline, adiabatic hydro with viscosity"};
+  sph::examples::CommandLine cl{"Time per particle per SPH step: 3-D periodic box, cubic spline, adiabatic hydro with viscosity",
+                               "bench_step"};
   std::vector<double> ns{1e4, 1e5, 1e6};
   std::vector<int> threads{1, 2};
   std::vector<double> neighbours{57, 93};
   int steps = 5;
   std::uint64_t seed = 1;
-  app.add_option("--n", ns, "particle counts (each rounded to a cube, side round(n^(1/3)))")
-      ->delimiter(',')
-      ->check(CLI::Range(8.0, 1e9));
-  app.add_option("--threads", threads, "OpenMP thread counts")->delimiter(',')->check(CLI::Range(1, 1024));
-  app.add_option("--steps", steps, "timed steps per measurement (the median is reported)")
-      ->check(CLI::Range(1, 100000))
-      ->capture_default_str();
-  app.add_option("--neighbours", neighbours, "mean neighbours within 2h on the lattice")
-      ->delimiter(',')
-      ->check(CLI::Range(8.0, 2000.0));
+  cl.add("--n", ns, "particle counts (each rounded to a cube, side round(n^(1/3)))")
+      .delimiter(',')
+      .range(8.0, 1e9);
+  cl.add("--threads", threads, "OpenMP thread counts").delimiter(',').range(1, 1024);
+  cl.add("--steps", steps, "timed steps per measurement (the median is reported)")
+      .range(1, 100000)
+      .show_default();
+  cl.add("--neighbours", neighbours, "mean neighbours within 2h on the lattice")
+      .delimiter(',')
+      .range(8.0, 2000.0);
   bool keep_last_good = sph::Parameters<Scene>{}.keep_last_good;
-  app.add_option("--keep-last-good", keep_last_good,
+  cl.add("--keep-last-good", keep_last_good,
                  "1: the engine keeps a copy of the last good state to return to on an instability (the "
                  "memory it costs shows in bytes_per_particle); 0: without it, the engine's default")
-      ->capture_default_str();
-  app.add_option("--seed", seed, "random seed of the jitter and velocities")->capture_default_str();
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int rc = app.exit(e);
-    return rc == 0 ? 0 : 2;
-  }
+      .show_default();
+  cl.add("--seed", seed, "random seed of the jitter and velocities").show_default();
+  if (auto exit_code = cl.parse(argc, argv)) return *exit_code;
 
   std::fprintf(stderr, "%10s %8s %12s %12s %14s %14s %10s\n", "N", "threads", "neighbours", "us/part/step",
                "ns/neighbour", "bytes/part", "step [s]");

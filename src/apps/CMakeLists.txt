@@ -1,6 +1,13 @@
 # Every *.cpp here is one program of the same name, linked with sph::sph and the problem set-ups
-# (and sph::io, CLI11 or nanoflann when the source contains the line  // needs: io cli ...).
+# (and sph::io, or the command line when the source contains the line  // needs: io cli ...).
 # The programs land in <build>/bin.
+
+# The command line of the programs and benches (common/command_line.hpp): CLI11 compiled once.
+find_package(CLI11 REQUIRED)
+add_library(sph_command_line STATIC common/command_line.cpp)
+target_include_directories(sph_command_line PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(sph_command_line PRIVATE CLI11::CLI11 sph_warnings)
+
 file(GLOB _sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 foreach(src IN LISTS _sources)
   get_filename_component(name ${src} NAME_WE)
@@ -17,7 +24,6 @@ foreach(src IN LISTS _sources)
     target_link_libraries(${name} PRIVATE sph::io)
   endif()
   if("cli" IN_LIST needs)
-    find_package(CLI11 REQUIRED)
-    target_link_libraries(${name} PRIVATE CLI11::CLI11)
+    target_link_libraries(${name} PRIVATE sph_command_line)
   endif()
 endforeach()

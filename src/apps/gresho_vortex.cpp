@@ -171,19 +171,18 @@ int run(const HydroFlags& f, const GreshoFlags& gf) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"Gresho-Chan vortex (a stationary vortex) against its exact profile", program};
+  CommandLine cl{"Gresho-Chan vortex (a stationary vortex) against its exact profile", program};
   HydroFlags f;
   f.kernel = "wendland-c4";
   f.viscosity = "switch";
   GreshoFlags gf;
-  add_hydro_flags(app, f, program);
-  app.add_option("--n", gf.n, "particles per side")->capture_default_str();
-  app.add_option("--ics", gf.ics, "initial positions: cubic (lattice) | hex (close packed) | glass")
-      ->check(CLI::IsMember({"cubic", "hex", "glass"}))
-      ->capture_default_str();
-  app.add_option("--seed", gf.seed, "random seed of the glass")->capture_default_str();
-  int code = 0;
-  if (!parse(app, argc, argv, &code)) return code;
+  add_hydro_flags(cl, f, program);
+  cl.add("--n", gf.n, "particles per side").show_default();
+  cl.add("--ics", gf.ics, "initial positions: cubic (lattice) | hex (close packed) | glass")
+      .choices({"cubic", "hex", "glass"})
+      .show_default();
+  cl.add("--seed", gf.seed, "random seed of the glass").show_default();
+  if (auto exit_code = cl.parse(argc, argv)) return *exit_code;
   if (gf.n < 4 || gf.n > 100000)
     return flag_error(program, {"--n", message("particles per side must lie in [4, 100000], got ", gf.n)});
   if (auto e = check_hydro_flags(f)) return flag_error(program, *e);

@@ -174,18 +174,17 @@ int run(const HydroFlags& f, const KhFlags& kf) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"Kelvin-Helmholtz instability (McNally, Lyra & Passy 2012) against linear theory", program};
+  CommandLine cl{"Kelvin-Helmholtz instability (McNally, Lyra & Passy 2012) against linear theory", program};
   HydroFlags f;
   f.kernel = "wendland-c4";
   f.viscosity = "switch";
   f.conductivity = 1;
   KhFlags kf;
-  add_hydro_flags(app, f, program);
-  app.add_option("--n", kf.n, "particles across x in the light (rho = 1) gas")->capture_default_str();
-  app.add_option("--fit-from", kf.fit_from, "start of the growth-rate fit window (default t-end/2)");
-  app.add_option("--fit-to", kf.fit_to, "end of the growth-rate fit window (default t-end)");
-  int code = 0;
-  if (!parse(app, argc, argv, &code)) return code;
+  add_hydro_flags(cl, f, program);
+  cl.add("--n", kf.n, "particles across x in the light (rho = 1) gas").show_default();
+  cl.add("--fit-from", kf.fit_from, "start of the growth-rate fit window (default t-end/2)");
+  cl.add("--fit-to", kf.fit_to, "end of the growth-rate fit window (default t-end)");
+  if (auto exit_code = cl.parse(argc, argv)) return *exit_code;
   if (kf.n < 8 || kf.n > 100000)
     return flag_error(program, {"--n", message("particles across must lie in [8, 100000], got ", kf.n)});
   if (kf.fit_from && (!(*kf.fit_from >= 0) || !std::isfinite(*kf.fit_from)))

@@ -203,21 +203,20 @@ int run_dim(const HydroFlags& f, const SedovFlags& sf) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"Sedov-Taylor point blast in a periodic box, against the self-similar solution", program};
+  CommandLine cl{"Sedov-Taylor point blast in a periodic box, against the self-similar solution", program};
   HydroFlags f;
   f.kernel = "wendland-c4";
   SedovFlags sf;
-  add_hydro_flags(app, f, program);
-  app.add_option("--dim", sf.dim, "dimension: 2 or 3")->check(CLI::IsMember({2, 3}))->capture_default_str();
-  app.add_option("--n", sf.n, "particles per side (default 32 in 3-D, 64 in 2-D)");
-  app.add_option("--ics", sf.ics,
+  add_hydro_flags(cl, f, program);
+  cl.add("--dim", sf.dim, "dimension: 2 or 3").choices({2, 3}).show_default();
+  cl.add("--n", sf.n, "particles per side (default 32 in 3-D, 64 in 2-D)");
+  cl.add("--ics", sf.ics,
                  "initial positions: cubic (lattice) | hex (close packed) | glass (relaxed first: ~30 s at 16^3, "
                  "a few minutes at 32^3)")
-      ->check(CLI::IsMember({"cubic", "hex", "glass"}))
-      ->capture_default_str();
-  app.add_option("--seed", sf.seed, "random seed of the glass")->capture_default_str();
-  int code = 0;
-  if (!parse(app, argc, argv, &code)) return code;
+      .choices({"cubic", "hex", "glass"})
+      .show_default();
+  cl.add("--seed", sf.seed, "random seed of the glass").show_default();
+  if (auto exit_code = cl.parse(argc, argv)) return *exit_code;
   if (sf.n && (*sf.n < 2 || *sf.n > 100000))
     return flag_error(program, {"--n", message("particles per side must lie in [2, 100000], got ", *sf.n)});
   if (auto e = check_hydro_flags(f)) return flag_error(program, *e);

@@ -45,7 +45,7 @@ sph::grid::State run(Scheme scheme, double t_end, long long* steps, double* cfl)
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{
+  sph::examples::CommandLine cl{
       "Shock tube on a 1-D grid (Lax-Wendroff, operator split, MUSCL-Hancock Godunov) "
       "against the exact Riemann solution",
       "shock_tube_grid"};
@@ -55,40 +55,39 @@ int main(int argc, char** argv) {
   long long cells = 400;
   double cfl = 0, t_end = 0.2, gamma = 1.4, fixed_dt = 0;
   std::optional<double> viscosity;
-  app.add_option("--scheme", scheme_name, "lax-wendroff | operator-split | godunov")
-      ->check(CLI::IsMember({"lax-wendroff", "operator-split", "godunov"}))
-      ->capture_default_str();
-  app.add_option("--cells", cells, "number of cells on [-0.5, 0.5]")->capture_default_str();
-  app.add_option("--cfl", cfl,
+  cl.add("--scheme", scheme_name, "lax-wendroff | operator-split | godunov")
+      .choices({"lax-wendroff", "operator-split", "godunov"})
+      .show_default();
+  cl.add("--cells", cells, "number of cells on [-0.5, 0.5]").show_default();
+  cl.add("--cfl", cfl,
                  "Courant number (|v| + c) dt/dx, 0 < C < 1 (default: the scheme's, 0.8 for "
                  "lax-wendroff and godunov, 0.4 for operator-split)");
-  app.add_option("--dt", fixed_dt, "force this fixed time step (stability studies; ignores --cfl)");
-  app.add_option("--t-end", t_end, "end time")->capture_default_str();
-  app.add_option("--gamma", gamma, "adiabatic index")->capture_default_str();
-  app.add_option("--left", left_text, "left state RHO,V,P")->capture_default_str();
-  app.add_option("--right", right_text, "right state RHO,V,P")->capture_default_str();
-  app.add_option("--viscosity", viscosity,
+  cl.add("--dt", fixed_dt, "force this fixed time step (stability studies; ignores --cfl)");
+  cl.add("--t-end", t_end, "end time").show_default();
+  cl.add("--gamma", gamma, "adiabatic index").show_default();
+  cl.add("--left", left_text, "left state RHO,V,P").show_default();
+  cl.add("--right", right_text, "right state RHO,V,P").show_default();
+  cl.add("--viscosity", viscosity,
                  "artificial viscosity coefficient: Lapidus nu for lax-wendroff (default 1), "
                  "von Neumann-Richtmyer C for operator-split (default 2); 0 switches it off");
-  app.add_option("--flux", flux_name, "godunov's Riemann flux: hllc | exact")
-      ->check(CLI::IsMember({"hllc", "exact"}))
-      ->capture_default_str();
-  app.add_option("--limiter", limiter_name, "godunov's slope limiter: minmod | van-leer | mc | none")
-      ->check(CLI::IsMember({"minmod", "van-leer", "mc", "none"}))
-      ->capture_default_str();
-  app.add_option("--boundary", boundary_name, "both ends: transmissive | reflective")
-      ->check(CLI::IsMember({"transmissive", "reflective"}))
-      ->capture_default_str();
-  app.add_option("--profile", profile_path, "write x, rho, v, p and the exact rho, v, p per cell to this file");
-  int code = 0;
-  if (!sph::examples::parse(app, argc, argv, &code)) return code;
+  cl.add("--flux", flux_name, "godunov's Riemann flux: hllc | exact")
+      .choices({"hllc", "exact"})
+      .show_default();
+  cl.add("--limiter", limiter_name, "godunov's slope limiter: minmod | van-leer | mc | none")
+      .choices({"minmod", "van-leer", "mc", "none"})
+      .show_default();
+  cl.add("--boundary", boundary_name, "both ends: transmissive | reflective")
+      .choices({"transmissive", "reflective"})
+      .show_default();
+  cl.add("--profile", profile_path, "write x, rho, v, p and the exact rho, v, p per cell to this file");
+  if (auto exit_code = cl.parse(argc, argv)) return *exit_code;
 
-  // Checks CLI11 cannot express, each naming its flag.
+  // Checks the parser cannot express, each naming its flag.
   if (cells < 1) return fail("--cells", "must be a positive number of cells, got " + std::to_string(cells));
   if (!(t_end > 0) || !std::isfinite(t_end)) return fail("--t-end", "must be > 0");
   if (!(gamma > 1) || !std::isfinite(gamma)) return fail("--gamma", "must be > 1");
   if (!(fixed_dt >= 0) || !std::isfinite(fixed_dt)) return fail("--dt", "must be > 0");
-  if (app.count("--cfl") && fixed_dt == 0 && !(cfl > 0 && cfl < 1)) return fail("--cfl", "must satisfy 0 < cfl < 1");
+  if (cl.given("--cfl") && fixed_dt == 0 && !(cfl > 0 && cfl < 1)) return fail("--cfl", "must satisfy 0 < cfl < 1");
   if (viscosity && (!(*viscosity >= 0) || !std::isfinite(*viscosity)))
     return fail("--viscosity", "must be finite and >= 0");
   if (viscosity && scheme_name == "godunov")
@@ -97,7 +96,7 @@ int main(int argc, char** argv) {
   try {
     left = sph::examples::parse_state("--left", left_text);
     right = sph::examples::parse_state("--right", right_text);
-  } catch (const CLI::ValidationError& e) {
+  } catch (const sph::examples::FlagValueError& e) {
     std::fprintf(stderr, "shock_tube_grid: error: %s\n", e.what());
     return sph::examples::bad_input;
   }

@@ -241,7 +241,7 @@ int run_dim(const HydroFlags& f, const TubeFlags& tf) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"SPH shock tube: any Riemann problem in 1-D or 3-D, L1 errors against the exact solution", program};
+  CommandLine cl{"SPH shock tube: any Riemann problem in 1-D or 3-D, L1 errors against the exact solution", program};
   HydroFlags f;
   using Def = scenes::ShockTubeDefaults;
   // The flags' defaults are the tuned settings of scenes::ShockTubeDefaults.
@@ -255,30 +255,29 @@ int main(int argc, char** argv) {
   f.gamma = scenes::sod_gamma;
   f.t_end = 0.2;
   TubeFlags tf;
-  add_hydro_flags(app, f, program);
-  app.get_option("--eta")->description(
+  add_hydro_flags(cl, f, program);
+  cl.get("--eta").description(
       "h = eta (m/rho)^(1/D) (default: 1.0 cubic, 1.1 gaussian, 1.7 wendland-c2 and wendland-c4)");
-  app.get_option("--viscosity")
-      ->description(
+  cl.get("--viscosity")
+      .description(
           "artificial viscosity: off | monaghan (alpha = 1, beta = 2) | switch (Morris & Monaghan 1997) | balsara | "
           "morris-monaghan | cullen-dehnen");
-  app.add_option("--dim", tf.dim, "dimension: 1 or 3")->check(CLI::IsMember({1, 3}))->capture_default_str();
-  app.add_option("--particles", tf.particles, "particles in the tube x in [-0.5, 0.5]")->capture_default_str();
-  app.add_option("--left", tf.left_text, "left state RHO,V,P (default Sod: 1,0,1)");
-  app.add_option("--right", tf.right_text, "right state RHO,V,P (default Sod: 0.125,0,0.1)");
-  app.add_option("--target-l1", tf.target_l1,
+  cl.add("--dim", tf.dim, "dimension: 1 or 3").choices({1, 3}).show_default();
+  cl.add("--particles", tf.particles, "particles in the tube x in [-0.5, 0.5]").show_default();
+  cl.add("--left", tf.left_text, "left state RHO,V,P (default Sod: 1,0,1)");
+  cl.add("--right", tf.right_text, "right state RHO,V,P (default Sod: 0.125,0,0.1)");
+  cl.add("--target-l1", tf.target_l1,
                  "choose --particles: the fewest that reach this L1 error on Sod at t = 0.2 (accuracy table)");
-  app.add_option("--target-norm", tf.target_norm, "the error --target-l1 bounds: rho | v | p")
-      ->check(CLI::IsMember({"rho", "v", "p"}))
-      ->capture_default_str();
-  int code = 0;
-  if (!parse(app, argc, argv, &code)) return code;
+  cl.add("--target-norm", tf.target_norm, "the error --target-l1 bounds: rho | v | p")
+      .choices({"rho", "v", "p"})
+      .show_default();
+  if (auto exit_code = cl.parse(argc, argv)) return *exit_code;
   if (tf.particles < 18 || tf.particles > 100000000)
     return flag_error(program, {"--particles", message("must lie in [18, 1e8], got ", tf.particles)});
   try {
     if (!tf.left_text.empty()) tf.left = parse_state("--left", tf.left_text);
     if (!tf.right_text.empty()) tf.right = parse_state("--right", tf.right_text);
-  } catch (const CLI::ValidationError& e) {
+  } catch (const FlagValueError& e) {
     std::fprintf(stderr, "%s: error: %s\n", program.c_str(), e.what());
     return bad_input;
   }
@@ -290,7 +289,7 @@ int main(int argc, char** argv) {
   }
   if (auto e = check_hydro_flags(f)) return flag_error(program, *e);
   if (tf.target_l1)
-    if (auto e = plan_particles(f, tf, app.count("--eta") > 0, app.count("--particles") > 0))
+    if (auto e = plan_particles(f, tf, cl.given("--eta"), cl.given("--particles")))
       return flag_error(program, *e);
   set_threads(f);
   try {

@@ -1,48 +1,27 @@
 #pragma once
-// Command-line conventions shared by the example programs (CLI11):
-// - bad input exits with status 2 and one line naming the flag;
-// - --help prints the options and exits 0;
-// - states are written RHO,V,P; the output directory is checked for writability up front.
-#include <CLI/CLI.hpp>
-
+// Command-line conventions shared by the example programs besides those of CommandLine
+// (command_line.hpp: bad input exits with status 2 and one line naming the flag, --help exits 0):
+// states are written RHO,V,P; the output directory is checked for writability up front.
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
 #include <system_error>
 
+#include "common/command_line.hpp"
 #include "sph/reference/analytic/riemann.hpp"
 
 namespace sph::examples {
-
-/// Exit code for bad command-line input.
-inline constexpr int bad_input = 2;
-
-/// Parse CLI arguments; on error print one line "<program>: error: <what>" and return false
-/// with *exit_code set (0 for --help, 2 for bad input).
-inline bool parse(CLI::App& app, int argc, char** argv, int* exit_code) {
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp&) {
-    std::printf("%s", app.help().c_str());
-    *exit_code = 0;
-    return false;
-  } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "%s: error: %s\n", app.get_name().c_str(), e.what());
-    *exit_code = bad_input;
-    return false;
-  }
-  return true;
-}
 
 /// A gas state "RHO,V,P" with RHO > 0 and P >= 0.
 inline analytic::Primitive parse_state(const std::string& flag, const std::string& text) {
   analytic::Primitive s{};
   char tail = 0;
   if (std::sscanf(text.c_str(), "%lf,%lf,%lf%c", &s.rho, &s.v, &s.p, &tail) != 3)
-    throw CLI::ValidationError(flag, "'" + text + "' is not RHO,V,P (three numbers separated by commas)");
+    throw FlagValueError(flag, "'" + text + "' is not RHO,V,P (three numbers separated by commas)");
   if (!(s.rho > 0) || !(s.p >= 0) || !std::isfinite(s.v) || !std::isfinite(s.p))
-    throw CLI::ValidationError(flag, "'" + text + "' needs density > 0, finite velocity and pressure >= 0");
+    throw FlagValueError(flag, "'" + text + "' needs density > 0, finite velocity and pressure >= 0");
   return s;
 }
 

@@ -21,8 +21,6 @@
 // inside 2h in 3-D, PHYSICS.md) and the Gaussian (whose 3h support then holds (3/2)^D as many),
 // 1.45 for Wendland C2 and 1.8 for Wendland C4 (about 100 and 200 neighbours inside the support
 // in 3-D, where Dehnen & Aly 2012, MNRAS 425, 1068 run these kernels free of pairing).
-#include <CLI/CLI.hpp>
-
 #ifdef _OPENMP
 #include <omp.h>
 #endif
@@ -92,39 +90,34 @@ struct HydroFlags {
 /// Register the common flags (the example sets its own defaults in `f` before calling).
 /// The conductivity is read as text (--conductivity, --conductivity 0.5, --conductivity true) and
 /// converted by check_hydro_flags.
-inline void add_hydro_flags(CLI::App& app, HydroFlags& f, const std::string& program) {
+inline void add_hydro_flags(CommandLine& cl, HydroFlags& f, const std::string& program) {
   if (f.out.empty()) f.out = "output/" + program;
-  app.add_option("--kernel", f.kernel, "smoothing kernel: gaussian | cubic | wendland-c2 | wendland-c4")
-      ->check(CLI::IsMember({"gaussian", "cubic", "wendland-c2", "wendland-c4"}))
-      ->capture_default_str();
-  app.add_option("--eta", f.eta,
-                 "h = eta (m/rho)^(1/D) (default: 1.2 cubic and gaussian, 1.45 wendland-c2, 1.8 wendland-c4)");
-  app.add_option(
-         "--viscosity", f.viscosity,
+  cl.add("--kernel", f.kernel, "smoothing kernel: gaussian | cubic | wendland-c2 | wendland-c4")
+      .choices({"gaussian", "cubic", "wendland-c2", "wendland-c4"})
+      .show_default();
+  cl.add("--eta", f.eta, "h = eta (m/rho)^(1/D) (default: 1.2 cubic and gaussian, 1.45 wendland-c2, 1.8 wendland-c4)");
+  cl.add("--viscosity", f.viscosity,
          "artificial viscosity: off | monaghan (alpha = 1, beta = 2) | switch (Cullen & Dehnen 2010) | balsara | "
          "morris-monaghan | cullen-dehnen")
-      ->check(CLI::IsMember({"off", "monaghan", "switch", "balsara", "morris-monaghan", "cullen-dehnen"}))
-      ->capture_default_str();
-  app.add_option("--conductivity", f.conductivity_text,
-                 message("Price (2008) artificial conductivity: alpha_u >= 0, or true (1) / false (0); the flag "
-                         "alone means 1 (default: ",
-                         f.conductivity > 0 ? message(f.conductivity) : std::string("off"), ")"))
-      ->expected(0, 1)
-      ->default_str("1")  // the value of the bare flag
-      ->option_text("[ALPHA_U|true|false]");
-  app.add_option("--xsph", f.xsph, "XSPH drift epsilon in [0, 1] (0: off)")->capture_default_str();
-  app.add_option("--cfl", f.cfl, "Courant factor C in dt = C h / v_sig, 0 < C <= 1")->capture_default_str();
-  app.add_option("--t-end", f.t_end, "end time");
-  app.add_option("--gamma", f.gamma, "adiabatic index")->capture_default_str();
-  app.add_option("--out", f.out, "output directory (snapshots snapshot_NNNN.hdf5)")->capture_default_str();
-  app.add_option("--snapshots", f.snapshots,
-                 "K snapshots at evenly spaced times up to t-end, plus the initial state (0: none)")
-      ->capture_default_str();
-  app.add_option("--threads", f.threads, "OpenMP threads (0: the OpenMP default)")->capture_default_str();
-  app.add_option("--restart", f.restart, "continue the run saved in this snapshot (with the flags that made it)");
+      .choices({"off", "monaghan", "switch", "balsara", "morris-monaghan", "cullen-dehnen"})
+      .show_default();
+  cl.add("--conductivity", f.conductivity_text,
+         message("Price (2008) artificial conductivity: alpha_u >= 0, or true (1) / false (0); the flag "
+                 "alone means 1 (default: ",
+                 f.conductivity > 0 ? message(f.conductivity) : std::string("off"), ")"))
+      .optional_value("1", "[ALPHA_U|true|false]");
+  cl.add("--xsph", f.xsph, "XSPH drift epsilon in [0, 1] (0: off)").show_default();
+  cl.add("--cfl", f.cfl, "Courant factor C in dt = C h / v_sig, 0 < C <= 1").show_default();
+  cl.add("--t-end", f.t_end, "end time");
+  cl.add("--gamma", f.gamma, "adiabatic index").show_default();
+  cl.add("--out", f.out, "output directory (snapshots snapshot_NNNN.hdf5)").show_default();
+  cl.add("--snapshots", f.snapshots, "K snapshots at evenly spaced times up to t-end, plus the initial state (0: none)")
+      .show_default();
+  cl.add("--threads", f.threads, "OpenMP threads (0: the OpenMP default)").show_default();
+  cl.add("--restart", f.restart, "continue the run saved in this snapshot (with the flags that made it)");
 }
 
-/// The checks CLI11 cannot express (and the conversion of --conductivity); creates the output
+/// The checks the parser cannot express (and the conversion of --conductivity); creates the output
 /// directory.
 inline std::optional<FlagError> check_hydro_flags(HydroFlags& f) {
   auto finite = [](double v) { return std::isfinite(v); };
