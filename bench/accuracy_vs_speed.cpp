@@ -28,7 +28,6 @@
 // (7.5e-4), C4 eta = 1.7 (5.3e-4). At the M4 standard deviation instead (eta = 0.82, 0.94, 1.12)
 // the biases are 3e-3, 2e-2 and 6e-3 and the density error stops converging at about that level
 // (measured: Gaussian L1(rho) 2.1e-3, C2 1.5e-2 at N = 3456 and 216; bench/README.md).
-#include "common/command_line.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -47,6 +46,7 @@
 #include <omp.h>
 #endif
 
+#include "common/command_line.hpp"
 #include "problems/sedov.hpp"
 #include "problems/shock_tube.hpp"
 #include "problems/sod_charted_methods.hpp"
@@ -259,15 +259,14 @@ auto median_run(int repeats, Run&& run) {
 
 int main(int argc, char** argv) {
   sph::examples::CommandLine cl{"Accuracy against speed on Sod's shock tube: grid schemes and SPH variants",
-                               "accuracy_vs_speed"};
+                                "accuracy_vs_speed"};
   std::string out = ".", only, plot_script;
   bool quick = false, no_plot = false, sedov = false;
   std::vector<int> sedov_n{16, 24, 32};
   int repeats = 3;
   cl.add("--out", out, "output directory (created if missing)").show_default();
   cl.flag("--quick", quick, "3 resolutions of one method per family (CI)");
-  cl.add("--repeats", repeats, "runs per point; the median wall time is reported (>= 1)")
-      .show_default();
+  cl.add("--repeats", repeats, "runs per point; the median wall time is reported (>= 1)").show_default();
   cl.add("--only", only, "run only the methods whose name contains one of these comma-separated texts");
   cl.flag("--no-plot", no_plot, "do not call the plotting script");
   cl.flag("--sedov", sedov, "also run the 3-D Sedov blast with the SPH variants (slow)");

@@ -31,12 +31,12 @@
 #include <string>
 #include <vector>
 
-#include "common/command_line.hpp"
 #include <nanoflann.hpp>
 #ifdef _OPENMP
 #include <omp.h>
 #endif
 
+#include "common/command_line.hpp"
 #include "sph/core/particles.hpp"
 #include "sph/tree/curve_order.hpp"
 #include "sph/tree/octree.hpp"
@@ -505,7 +505,8 @@ void print_table(const std::vector<Row>& rows) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  sph::examples::CommandLine cl{"Neighbour search: octree vs nanoflann vs cell-linked list (3-D, double)", "bench_neighbours"};
+  sph::examples::CommandLine cl{"Neighbour search: octree vs nanoflann vs cell-linked list (3-D, double)",
+                                "bench_neighbours"};
   std::vector<double> ns{1e4, 1e5, 1e6};
   std::vector<std::string> dists{"uniform", "plummer"};
   std::vector<int> threads{1, 2};
@@ -514,9 +515,7 @@ int main(int argc, char** argv) {
   std::size_t bucket = sph::Octree<3>::default_bucket_size, group = sph::Octree<3>::default_group_size, leaf = 10;
   std::uint64_t seed = 1;
   cl.add("--n", ns, "particle counts").delimiter(',');
-  cl.add("--dist", dists, "uniform and/or plummer")
-      .delimiter(',')
-      .choices({"uniform", "plummer"});
+  cl.add("--dist", dists, "uniform and/or plummer").delimiter(',').choices({"uniform", "plummer"});
   cl.add("--threads", threads, "OpenMP thread counts").delimiter(',');
   cl.add("--neighbours", neighbours, "mean number of neighbours within 2h");
   cl.add("--codes", codes, "which codes to run")

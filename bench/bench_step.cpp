@@ -43,11 +43,11 @@
 #include <string>
 #include <vector>
 
-#include "common/command_line.hpp"
 #ifdef _OPENMP
 #include <omp.h>
 #endif
 
+#include "common/command_line.hpp"
 #include "sph/core/errors.hpp"
 #include "sph/ics/lattice.hpp"
 #include "sph/kernels/cubic_spline.hpp"
@@ -194,27 +194,21 @@ int measure(const Config& c) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  sph::examples::CommandLine cl{"Time per particle per SPH step: 3-D periodic box, cubic spline, adiabatic hydro with viscosity",
-                               "bench_step"};
+  sph::examples::CommandLine cl{
+      "Time per particle per SPH step: 3-D periodic box, cubic spline, adiabatic hydro with viscosity", "bench_step"};
   std::vector<double> ns{1e4, 1e5, 1e6};
   std::vector<int> threads{1, 2};
   std::vector<double> neighbours{57, 93};
   int steps = 5;
   std::uint64_t seed = 1;
-  cl.add("--n", ns, "particle counts (each rounded to a cube, side round(n^(1/3)))")
-      .delimiter(',')
-      .range(8.0, 1e9);
+  cl.add("--n", ns, "particle counts (each rounded to a cube, side round(n^(1/3)))").delimiter(',').range(8.0, 1e9);
   cl.add("--threads", threads, "OpenMP thread counts").delimiter(',').range(1, 1024);
-  cl.add("--steps", steps, "timed steps per measurement (the median is reported)")
-      .range(1, 100000)
-      .show_default();
-  cl.add("--neighbours", neighbours, "mean neighbours within 2h on the lattice")
-      .delimiter(',')
-      .range(8.0, 2000.0);
+  cl.add("--steps", steps, "timed steps per measurement (the median is reported)").range(1, 100000).show_default();
+  cl.add("--neighbours", neighbours, "mean neighbours within 2h on the lattice").delimiter(',').range(8.0, 2000.0);
   bool keep_last_good = sph::Parameters<Scene>{}.keep_last_good;
   cl.add("--keep-last-good", keep_last_good,
-                 "1: the engine keeps a copy of the last good state to return to on an instability (the "
-                 "memory it costs shows in bytes_per_particle); 0: without it, the engine's default")
+         "1: the engine keeps a copy of the last good state to return to on an instability (the "
+         "memory it costs shows in bytes_per_particle); 0: without it, the engine's default")
       .show_default();
   cl.add("--seed", seed, "random seed of the jitter and velocities").show_default();
   if (auto exit_code = cl.parse(argc, argv)) return *exit_code;

@@ -9,5 +9,6 @@ target_link_libraries(sph_problems INTERFACE sph::sph)
 add_library(sph_engine STATIC engine/program_scenes_1d.cpp engine/program_scenes_2d.cpp engine/program_scenes_3d.cpp)
 target_include_directories(sph_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sph_engine PUBLIC sph::sph PRIVATE sph_warnings)
+sph_use_pch(sph_engine)
 
 add_subdirectory(apps)

@@ -211,8 +211,8 @@ int main(int argc, char** argv) {
   cl.add("--dim", sf.dim, "dimension: 2 or 3").choices({2, 3}).show_default();
   cl.add("--n", sf.n, "particles per side (default 32 in 3-D, 64 in 2-D)");
   cl.add("--ics", sf.ics,
-                 "initial positions: cubic (lattice) | hex (close packed) | glass (relaxed first: ~30 s at 16^3, "
-                 "a few minutes at 32^3)")
+         "initial positions: cubic (lattice) | hex (close packed) | glass (relaxed first: ~30 s at 16^3, "
+         "a few minutes at 32^3)")
       .choices({"cubic", "hex", "glass"})
       .show_default();
   cl.add("--seed", sf.seed, "random seed of the glass").show_default();

@@ -60,19 +60,17 @@ int main(int argc, char** argv) {
       .show_default();
   cl.add("--cells", cells, "number of cells on [-0.5, 0.5]").show_default();
   cl.add("--cfl", cfl,
-                 "Courant number (|v| + c) dt/dx, 0 < C < 1 (default: the scheme's, 0.8 for "
-                 "lax-wendroff and godunov, 0.4 for operator-split)");
+         "Courant number (|v| + c) dt/dx, 0 < C < 1 (default: the scheme's, 0.8 for "
+         "lax-wendroff and godunov, 0.4 for operator-split)");
   cl.add("--dt", fixed_dt, "force this fixed time step (stability studies; ignores --cfl)");
   cl.add("--t-end", t_end, "end time").show_default();
   cl.add("--gamma", gamma, "adiabatic index").show_default();
   cl.add("--left", left_text, "left state RHO,V,P").show_default();
   cl.add("--right", right_text, "right state RHO,V,P").show_default();
   cl.add("--viscosity", viscosity,
-                 "artificial viscosity coefficient: Lapidus nu for lax-wendroff (default 1), "
-                 "von Neumann-Richtmyer C for operator-split (default 2); 0 switches it off");
-  cl.add("--flux", flux_name, "godunov's Riemann flux: hllc | exact")
-      .choices({"hllc", "exact"})
-      .show_default();
+         "artificial viscosity coefficient: Lapidus nu for lax-wendroff (default 1), "
+         "von Neumann-Richtmyer C for operator-split (default 2); 0 switches it off");
+  cl.add("--flux", flux_name, "godunov's Riemann flux: hllc | exact").choices({"hllc", "exact"}).show_default();
   cl.add("--limiter", limiter_name, "godunov's slope limiter: minmod | van-leer | mc | none")
       .choices({"minmod", "van-leer", "mc", "none"})
       .show_default();

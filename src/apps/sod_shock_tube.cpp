@@ -267,7 +267,7 @@ int main(int argc, char** argv) {
   cl.add("--left", tf.left_text, "left state RHO,V,P (default Sod: 1,0,1)");
   cl.add("--right", tf.right_text, "right state RHO,V,P (default Sod: 0.125,0,0.1)");
   cl.add("--target-l1", tf.target_l1,
-                 "choose --particles: the fewest that reach this L1 error on Sod at t = 0.2 (accuracy table)");
+         "choose --particles: the fewest that reach this L1 error on Sod at t = 0.2 (accuracy table)");
   cl.add("--target-norm", tf.target_norm, "the error --target-l1 bounds: rho | v | p")
       .choices({"rho", "v", "p"})
       .show_default();
@@ -289,8 +289,7 @@ int main(int argc, char** argv) {
   }
   if (auto e = check_hydro_flags(f)) return flag_error(program, *e);
   if (tf.target_l1)
-    if (auto e = plan_particles(f, tf, cl.given("--eta"), cl.given("--particles")))
-      return flag_error(program, *e);
+    if (auto e = plan_particles(f, tf, cl.given("--eta"), cl.given("--particles"))) return flag_error(program, *e);
   set_threads(f);
   try {
     return tf.dim == 1 ? run_dim<1>(f, tf) : run_dim<3>(f, tf);

@@ -49,9 +49,9 @@ CommandLine::Option& CommandLine::Option::optional_value(const std::string& valu
   return *this;
 }
 
-#define SPH_COMMAND_LINE_ADD(T)                                                                       \
+#define SPH_COMMAND_LINE_ADD(T)                                                                  \
   CommandLine::Option CommandLine::add(const std::string& name, T& v, const std::string& help) { \
-    return Option(app_->add_option(name, v, help));                                                   \
+    return Option(app_->add_option(name, v, help));                                              \
   }
 SPH_COMMAND_LINE_ADD(int)
 SPH_COMMAND_LINE_ADD(long)
