@@ -14,6 +14,7 @@ option(SPH_BUILD_EXAMPLES "Build the example programs"           ${SPH_TOP_LEVEL
 option(SPH_BUILD_BENCH    "Build the benchmarks"                 ${SPH_TOP_LEVEL})
 option(SPH_WERROR         "Treat compiler warnings as errors"    OFF)
 option(SPH_WITH_IO        "Provide sph::io (HDF5 snapshots)"     ON)
+option(SPH_PCH            "Precompile the standard and Eigen headers of the project's own targets" ON)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -66,10 +67,33 @@ install(FILES ${PROJECT_BINARY_DIR}/sphConfig.cmake ${PROJECT_BINARY_DIR}/sphCon
 add_library(sph_warnings INTERFACE)
 target_compile_options(sph_warnings INTERFACE -Wall -Wextra -Wpedantic $<$<BOOL:${SPH_WERROR}>:-Werror>)
 
+# ---- precompiled headers of the project's own targets -----------------------------------------
+# Parsing Eigen and the standard library is a third of compiling a program or a test batch. The
+# project's own targets (never a user's: sph::sph carries no PCH) include one precompiled header
+# of them, built once in sph_pch; sph_use_pch(target) adds it. The compiler checks that the flags
+# match and otherwise parses the headers as usual, so a target with other flags still builds.
+# A precompiled header hides a standard #include that a header of include/sph forgets; the asan
+# preset builds without it (SPH_PCH=OFF), so that such a header fails to compile there.
+set(SPH_PCH_HEADERS <Eigen/Core> <algorithm> <array> <chrono> <cmath> <cstdint> <cstdio> <cstdlib>
+    <filesystem> <fstream> <functional> <limits> <map> <memory> <numeric> <optional> <sstream>
+    <stdexcept> <string> <string_view> <tuple> <type_traits> <utility> <vector>)
+if(SPH_PCH)
+  file(WRITE ${PROJECT_BINARY_DIR}/sph_pch.cpp "// the translation unit that builds the precompiled header\n")
+  add_library(sph_pch STATIC ${PROJECT_BINARY_DIR}/sph_pch.cpp)
+  target_link_libraries(sph_pch PRIVATE sph::sph sph_warnings)
+  target_precompile_headers(sph_pch PRIVATE ${SPH_PCH_HEADERS})
+endif()
+function(sph_use_pch target)
+  if(SPH_PCH)
+    target_precompile_headers(${target} REUSE_FROM sph_pch)
+  endif()
+endfunction()
+
 # sph_program(name source...) : a program of this project (examples, benches, src tools).
 function(sph_program name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE sph::sph sph_warnings)
+  sph_use_pch(${name})
 endfunction()
 
 if(SPH_BUILD_TESTS)

@@ -12,6 +12,7 @@ endif()
 
 add_executable(write_test_snapshot ${CMAKE_CURRENT_LIST_DIR}/write_test_snapshot.cpp)
 target_link_libraries(write_test_snapshot PRIVATE sph::io sph_warnings)
+sph_use_pch(write_test_snapshot)
 target_compile_options(write_test_snapshot PRIVATE ${SPH_TEST_OPT_FLAGS})  # a test fixture: no -O3
 
 # Debian's interpreter, which has python3-h5py (a pyenv or venv python3 earlier on PATH may not).
