@@ -11,4 +11,11 @@ target_include_directories(sph_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sph_engine PUBLIC sph::sph PRIVATE sph_warnings)
 sph_use_pch(sph_engine)
 
+# The parameter files of the `sph` program (src/params, SWIFT's layout) on yaml-cpp.
+find_package(yaml-cpp REQUIRED)
+add_library(sph_params STATIC params/parameter_file.cpp params/run_config.cpp)
+target_include_directories(sph_params PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(sph_params PUBLIC sph::sph PRIVATE yaml-cpp sph_warnings)
+sph_use_pch(sph_params)
+
 add_subdirectory(apps)

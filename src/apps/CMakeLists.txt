@@ -1,5 +1,6 @@
 # Every *.cpp here is one program of the same name, linked with sph::sph and the problem set-ups
-# (and sph::io, or the command line when the source contains the line  // needs: io cli ...).
+# (and sph::io, the command line or the parameter files when the source contains the line
+#  // needs: io cli params).
 # The programs land in <build>/bin.
 
 # The command line of the programs and benches (common/command_line.hpp): CLI11 compiled once.
@@ -17,13 +18,21 @@ foreach(src IN LISTS _sources)
   if("io" IN_LIST needs AND NOT SPH_WITH_IO)
     continue()
   endif()
-  sph_program(${name} ${src})
-  target_link_libraries(${name} PRIVATE sph_problems sph_engine)
-  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+  # The program sph.cpp is the target sph_program (the library is the target sph), built as bin/sph.
+  set(target ${name})
+  if(name STREQUAL "sph")
+    set(target sph_program)
+  endif()
+  sph_program(${target} ${src})
+  target_link_libraries(${target} PRIVATE sph_problems sph_engine)
+  set_target_properties(${target} PROPERTIES OUTPUT_NAME ${name} RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
   if("io" IN_LIST needs)
-    target_link_libraries(${name} PRIVATE sph::io)
+    target_link_libraries(${target} PRIVATE sph::io)
   endif()
   if("cli" IN_LIST needs)
-    target_link_libraries(${name} PRIVATE sph_command_line)
+    target_link_libraries(${target} PRIVATE sph_command_line)
+  endif()
+  if("params" IN_LIST needs)
+    target_link_libraries(${target} PRIVATE sph_params)
   endif()
 endforeach()

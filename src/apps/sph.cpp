@@ -1,0 +1,489 @@
+// needs: io cli params
+// sph: run any problem from a parameter file and an initial-condition file, without writing C++.
+//
+//   sph ic sod --out sod.hdf5                  write the initial conditions of a built-in scene
+//   sph run params.yml [--out DIR] [--threads N] [--restart FILE]
+//   sph info FILE                              what a snapshot or initial-condition file holds
+//
+// The parameter file is SWIFT's layout (params/run_config.hpp; docs/parameter-files.md lists the
+// keys). The dimension and the kernel pick one of the scenes compiled once in the engine library
+// (src/engine/program_scenes.hpp); every other choice is a run-time value. Relative paths in the
+// parameter file (InitialConditions:file_name) are relative to the working directory, as in
+// SWIFT. The output directory (--out, default the working directory) receives
+// used_parameters.yml, statistics.txt and BASENAME_NNNN.hdf5 (under Snapshots:subdir).
+//
+// Exit status: 0 done; 2 bad input (one line naming the file, line and key, or the flag), before
+// any step is taken; 3 the run went unstable (the engine's diagnosis); 4 interrupted by SIGINT or
+// SIGTERM, after writing a restart snapshot (its path is printed; --restart continues it exactly).
+#include <hdf5.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/hydro_run.hpp"
+#include "params/run_config.hpp"
+#include "problems/sedov.hpp"
+#include "problems/shock_tube.hpp"
+#include "sph/ics/lattice.hpp"
+#include "sph/io/hdf5_data.hpp"
+#include "sph/io/snapshot_reader.hpp"
+#include "sph/io/snapshot_writer.hpp"
+
+namespace {
+
+using namespace sph;
+using namespace sph::examples;
+namespace fs = std::filesystem;
+
+const std::string program = "sph";
+
+volatile std::sig_atomic_t stop_requested = 0;
+extern "C" void request_stop(int) { stop_requested = 1; }
+
+/// Thrown from the step callback after the restart snapshot of an interrupted run is written.
+struct Interrupted {
+  std::string file;
+};
+
+// ---- what a file holds ----------------------------------------------------------------------
+
+struct FileHeader {
+  int dimension = 3;
+  std::vector<long long> counts;  ///< NumPart_ThisFile
+  std::vector<double> box;        ///< BoxSize
+};
+
+FileHeader read_header(const fs::path& file) {
+  const std::string name = file.string();
+  std::error_code ec;
+  if (!fs::is_regular_file(file, ec)) throw InputError(message("'", name, "': no such file"));
+  io::h5::QuietErrors quiet;
+  if (H5Fis_hdf5(file.c_str()) <= 0) throw InputError(message("'", name, "': not an HDF5 file"));
+  const io::h5::Node root{io::h5::file_handle(H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), name,
+                                              "cannot open the HDF5 file (truncated or corrupt?)"),
+                          name, ""};
+  const io::h5::Node header = io::h5::open_group(root, "Header");
+  FileHeader h;
+  if (io::h5::has_attribute(header, "Dimension")) h.dimension = io::h5::read_attribute_value<int>(header, "Dimension");
+  if (io::h5::has_attribute(header, "NumPart_ThisFile"))
+    h.counts = io::h5::read_numeric_attribute<long long>(header, "NumPart_ThisFile");
+  if (io::h5::has_attribute(header, "BoxSize")) h.box = io::h5::read_numeric_attribute<double>(header, "BoxSize");
+  return h;
+}
+
+// ---- sph run ------------------------------------------------------------------------------------
+
+struct RunFlags {
+  std::string params, out = ".", restart;
+  int threads = 0;
+};
+
+Physics physics_of(const params::RunConfig& c) {
+  Physics ph{.energy = EnergyForm::asymmetric};
+  ph.viscosity = c.viscosity != "off";
+  if (c.viscosity == "balsara") ph.viscosity_switch = ViscositySwitch::balsara;
+  else if (c.viscosity == "morris-monaghan") ph.viscosity_switch = ViscositySwitch::morris_monaghan;
+  else if (c.viscosity == "cullen-dehnen") ph.viscosity_switch = ViscositySwitch::cullen_dehnen;
+  return ph;
+}
+
+io::Units internal_units(const params::RunConfig& c) {
+  return io::Units{.mass = c.unit_mass,
+                   .length = c.unit_length,
+                   .time = c.unit_length / c.unit_velocity,
+                   .current = c.unit_current,
+                   .temperature = c.unit_temperature};
+}
+
+template <class Scene>
+Parameters<Scene> parameters_of(const params::RunConfig& c) {
+  Parameters<Scene> prm;
+  prm.physics = physics_of(c);
+  prm.eos.gamma = c.adiabatic_index;
+  prm.h.eta = c.eta;
+  prm.time.courant = c.cfl;
+  prm.time.dt_min = c.dt_min;
+  prm.time.dt_max = c.dt_max;
+  prm.force.viscosity.alpha = c.viscosity_alpha;
+  prm.force.viscosity.beta = c.viscosity_beta;
+  prm.switches.alpha_min = c.viscosity_alpha_min;
+  prm.force.conductivity.alpha_u = c.diffusion_alpha;
+  prm.force.xsph.epsilon = c.xsph_epsilon;
+  prm.validate();
+  return prm;
+}
+
+/// The snapshots' times: time_first + k delta_time up to time_end (SWIFT's Snapshots section).
+std::vector<double> output_times(const params::RunConfig& c) {
+  std::vector<double> t;
+  for (long long k = 0;; ++k) {
+    const double tk = c.time_first + double(k) * c.delta_time;
+    if (tk > c.time_end * (1 + 1e-12)) break;
+    if (tk >= c.time_begin) t.push_back(std::min(tk, c.time_end));
+  }
+  return t;
+}
+
+template <class Scene>
+class Statistics {
+ public:
+  Statistics(const fs::path& file, double delta, bool append) : delta_(delta) {
+    out_.open(file, append ? std::ios::app : std::ios::trunc);
+    if (!out_) throw InputError(message("cannot write '", file.string(), "'"));
+    if (!append)
+      out_ << "# time step active_particles kinetic_energy internal_energy potential_energy total_energy "
+              "momentum_x momentum_y momentum_z angular_momentum_x angular_momentum_y angular_momentum_z mass\n";
+  }
+  /// A line when the time has reached the next multiple of delta (every step when delta = 0).
+  void maybe_write(const Simulation<Scene>& sim, bool force = false) {
+    const double t = sim.state().time;
+    if (!force && delta_ > 0 && t < next_) return;
+    const auto c = conserved(sim.particles());
+    auto mom = [&](int k) { return k < Scene::dim ? c.momentum[k] : 0.0; };
+    char b[512];
+    std::snprintf(b, sizeof b, "%.17g %lld %zu %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n", t,
+                  static_cast<long long>(sim.state().step), sim.particles().size(), c.kinetic, c.internal, 0.0,
+                  c.total_energy(), mom(0), mom(1), mom(2), c.angular_momentum[0], c.angular_momentum[1],
+                  c.angular_momentum[2], c.mass);
+    out_ << b << std::flush;
+    if (delta_ > 0)
+      while (next_ <= t) next_ += delta_;
+  }
+  void start_after(double t) {
+    if (delta_ > 0) next_ = (std::floor(t / delta_) + 1) * delta_;
+  }
+
+ private:
+  std::ofstream out_;
+  double delta_, next_ = 0;
+};
+
+template <class Scene>
+int run_scene(const params::RunConfig& c, const RunFlags& f) {
+  using S = typename Scene::Scalar;
+  using P = typename Scene::Particles;
+  constexpr int D = Scene::dim;
+  const auto wall0 = std::chrono::steady_clock::now();
+  const Parameters<Scene> prm = parameters_of<Scene>(c);
+  const fs::path out = f.out, snap_dir = c.subdir.empty() ? out : out / c.subdir;
+  if (std::string why = prepare_output_dir(snap_dir); !why.empty()) throw InputError(message("--out: ", why));
+  io::SnapshotInfo info{.scene = program, .params = c.used};
+  info.params["Scheme:dimension"] = std::to_string(D);
+  for (const char* own : {"InitialConditions:periodic", "MetaData:run_name"}) info.params.erase(own);  // the writer's
+  info.units = internal_units(c);
+  info.compress = c.compression > 0;
+  if (info.compress) info.compression_level = c.compression;
+
+  std::optional<Simulation<Scene>> sim;
+  if (!f.restart.empty()) {
+    io::RestartExpect expect{.scene = program};
+    for (const auto& [k, v] : info.params)
+      if (k.rfind("Scheme:", 0) == 0 || k.rfind("SPH:", 0) == 0) expect.params.emplace(k, v);
+    sim.emplace(io::restart_from<Scene>(f.restart, prm, expect));
+  } else {
+    io::ReadOptions ro;
+    ro.kernel_support = Scene::Kernel::support;
+    ro.file_kernel_gamma = Scene::Kernel::support;
+    const FileHeader hdr = read_header(c.file_name);
+    if (hdr.counts.empty() || hdr.counts[0] <= 0)
+      throw InputError(message("'", c.file_name, "': Header/NumPart_ThisFile holds no gas particles (PartType0)"));
+    double volume = 1;
+    for (int d = 0; d < D; ++d) volume *= hdr.box.empty() ? 1.0 : hdr.box[hdr.box.size() == 1 ? 0 : std::size_t(d)];
+    ro.missing_h = c.eta * std::pow(volume / double(hdr.counts[0]), 1.0 / D);
+    io::SnapshotMeta meta;
+    P p = io::read_snapshot<P>(c.file_name, &meta, nullptr, ro);
+    if (!(meta.units == io::Units{}) && !(meta.units == internal_units(c)))
+      throw InputError(message("'", c.file_name,
+                               "': its Units differ from InternalUnitSystem, and converting them is not supported "
+                               "yet: write the file in the internal units"));
+    for (std::size_t i = 0; i < p.size(); ++i) p.h[i] *= S(c.smoothing_length_scaling);
+    Box<D, S> box = io::box_of<D, S>(meta);
+    box.periodic.fill(c.periodic);
+    sim.emplace(std::move(p), prm, box);
+    if (std::abs(sim->state().time - c.time_begin) > 0) {
+      // The run's clock starts at TimeIntegration:time_begin whatever the file's Header/Time says.
+      RunState st = sim->state();
+      st.time = c.time_begin;
+      sim.emplace(Simulation<Scene>(sim->particles(), prm, box, st));
+    }
+  }
+  {
+    std::ofstream used(out / "used_parameters.yml");
+    used << c.used_yaml;
+    if (!used) throw InputError(message("cannot write '", (out / "used_parameters.yml").string(), "'"));
+  }
+  const std::size_t N = sim->particles().size();
+  std::printf("%s: %zu particles, %d-D, kernel %s (eta %.3g), viscosity %s, %d thread(s), t = %g -> %g\n",
+              program.c_str(), N, D, Scene::Kernel::name, c.eta, c.viscosity.c_str(), threads_in_use(),
+              sim->state().time, c.time_end);
+  const double E0 = conserved(sim->particles()).total_energy();
+
+  Statistics<Scene> stats(out / "statistics.txt", c.statistics_delta_time, !f.restart.empty());
+  if (f.restart.empty()) stats.maybe_write(*sim, true);
+  stats.start_after(sim->state().time);
+
+  const run::OutputSchedule schedule = run::OutputSchedule::at_times(output_times(c));
+  std::int64_t next_output = schedule.first_pending(sim->state());
+  auto snapshot_file = [&](std::int64_t k) {
+    char b[32];
+    std::snprintf(b, sizeof b, "_%04lld.hdf5", static_cast<long long>(k));
+    return snap_dir / (c.basename + b);
+  };
+  run::RunOptions<Scene> opt{.t_end = c.time_end, .outputs = schedule};
+  opt.write = [&](const Simulation<Scene>& s, std::int64_t k) {
+    io::SnapshotInfo at = info;
+    at.outputs_written = k + 1;
+    const fs::path file = snapshot_file(k);
+    io::write_snapshot(file, s, at);
+    next_output = k + 1;
+    return file.string();
+  };
+  Progress progress(c.time_end, sim->state().time);
+  opt.on_step = [&](const Simulation<Scene>& s) {
+    stats.maybe_write(s);
+    progress.update(s.state().step, s.state().time, s.state().dt);
+    if (stop_requested) {
+      io::SnapshotInfo at = info;
+      at.outputs_written = next_output;
+      const fs::path file = snap_dir / (c.basename + "_restart.hdf5");
+      io::write_snapshot(file, s, at);
+      throw Interrupted{file.string()};
+    }
+  };
+  const long long step0 = sim->state().step;
+  const run::RunResult result = run::run(*sim, opt);
+  stats.maybe_write(*sim, true);
+  const double E1 = conserved(sim->particles()).total_energy();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  std::printf("%s: %lld steps to t = %.6g, %zu snapshot(s) in %s, energy change %.3g of |E0|\n", program.c_str(),
+              static_cast<long long>(sim->state().step - step0), sim->state().time, result.outputs.size(),
+              snap_dir.string().c_str(), E0 != 0 ? (E1 - E0) / std::abs(E0) : 0.0);
+  JsonLine j;
+  j.add("program", program).add("n", N).add("t", sim->state().time);
+  j.add("steps", static_cast<long long>(sim->state().step - step0)).add("wall_s", wall);
+  j.add("E0", E0).add("E_error", E0 != 0 ? (E1 - E0) / std::abs(E0) : 0.0);
+  j.add("kernel", c.kernel).add("viscosity", c.viscosity);
+  std::printf("%s\n", j.str().c_str());
+  return 0;
+}
+
+template <int D>
+int run_dim(const params::RunConfig& c, const RunFlags& f) {
+  HydroFlags hf;
+  hf.kernel = c.kernel;
+  return with_kernel(hf, [&]<template <int, class> class K>(KernelTag<K>) {
+    return run_scene<programs::ProgramScene<D, K>>(c, f);
+  });
+}
+
+int cmd_run(int argc, char** argv) {
+  CommandLine cl{"Run the problem a parameter file describes (SWIFT's layout)", "sph run"};
+  RunFlags f;
+  cl.add("PARAMS", f.params, "the parameter file (YAML)");
+  cl.add("--out", f.out, "output directory (snapshots, statistics.txt, used_parameters.yml)").show_default();
+  cl.add("--threads", f.threads, "OpenMP threads (0: the OpenMP default)").show_default();
+  cl.add("--restart", f.restart, "continue the run saved in this snapshot");
+  if (auto exit_code = cl.parse(argc, argv)) return *exit_code;
+  // From here on SIGINT and SIGTERM end the run after the current step, with a restart snapshot.
+  std::signal(SIGINT, request_stop);
+  std::signal(SIGTERM, request_stop);
+  if (f.params.empty()) return flag_error(program, {"PARAMS", "give the parameter file"});
+  if (f.threads < 0) return flag_error(program, {"--threads", message("must be >= 0, got ", f.threads)});
+#ifdef _OPENMP
+  if (f.threads > 0) omp_set_num_threads(f.threads);
+#endif
+  try {
+    std::vector<std::string> warnings;
+    params::RunConfig c = params::read_run_config(f.params, &warnings);
+    for (const auto& w : warnings) std::fprintf(stderr, "%s\n", w.c_str());
+    if (c.dimension == 0)
+      c.dimension = f.restart.empty() ? read_header(c.file_name).dimension : read_header(f.restart).dimension;
+    if (c.dimension < 1 || c.dimension > 3)
+      throw InputError(message("'", c.file_name, "': Header/Dimension = ", c.dimension, " (must be 1, 2 or 3)"));
+    if (!f.restart.empty() && !fs::is_regular_file(f.restart))
+      return flag_error(program, {"--restart", message("'", f.restart, "' is not a readable file")});
+    switch (c.dimension) {
+      case 1: return run_dim<1>(c, f);
+      case 2: return run_dim<2>(c, f);
+      default: return run_dim<3>(c, f);
+    }
+  } catch (const Interrupted& e) {
+    std::fprintf(stderr, "%s: interrupted: restart snapshot written to %s (continue with: sph run %s --restart %s)\n",
+                 program.c_str(), e.file.c_str(), f.params.c_str(), e.file.c_str());
+    return 4;
+  } catch (const InstabilityError& e) {
+    std::fprintf(stderr, "%s: unstable: %s\n", program.c_str(), e.what());
+    return 3;
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "%s: error: %s\n", program.c_str(), e.what());
+    return bad_input;
+  }
+}
+
+// ---- sph ic ---------------------------------------------------------------------------------------
+
+struct IcFlags {
+  std::string scene, out, left_text, right_text;
+  long long particles = 1440, n = 32;
+  int dim = 3;
+  std::optional<double> gamma_given, eta;
+};
+
+template <int D>
+void write_ic(const fs::path& file, const typename programs::ProgramScene<D, CubicSpline>::Particles& p,
+              const Box<D, double>& box, const std::string& scene, double gamma) {
+  io::SnapshotMeta meta;
+  meta.scene = scene;
+  meta.kernel = CubicSpline<D, double>::name;
+  meta.kernel_gamma = CubicSpline<D, double>::support;
+  meta.gamma = gamma;
+  for (int d = 0; d < D; ++d) {
+    meta.box_lo[std::size_t(d)] = box.lo[d];
+    meta.box_hi[std::size_t(d)] = box.hi[d];
+    meta.periodic[std::size_t(d)] = box.periodic[d];
+  }
+  io::write_snapshot(file, p, meta);
+}
+
+int cmd_ic(int argc, char** argv) {
+  CommandLine cl{"Write the initial conditions of a built-in scene", "sph ic"};
+  IcFlags f;
+  cl.add("SCENE", f.scene, "sod (any Riemann problem with --left/--right) | sedov").choices({"sod", "sedov"});
+  cl.add("--out", f.out, "the file to write (HDF5, SWIFT's layout)");
+  cl.add("--particles", f.particles, "sod: particles in the tube x in [-0.5, 0.5]").show_default();
+  cl.add("--left", f.left_text, "sod: left state RHO,V,P (default 1,0,1)");
+  cl.add("--right", f.right_text, "sod: right state RHO,V,P (default 0.125,0,0.1)");
+  cl.add("--gamma", f.gamma_given, "adiabatic index (default: 1.4 for sod, 5/3 for sedov)");
+  cl.add("--dim", f.dim, "sedov: 2 or 3").choices({2, 3}).show_default();
+  cl.add("--n", f.n, "sedov: particles per side").show_default();
+  cl.add("--eta", f.eta,
+         "h = eta (m/rho)^(1/D) of the first guess (default: 1.0 for sod, as sod_shock_tube; 1.2 for sedov)");
+  if (auto exit_code = cl.parse(argc, argv)) return *exit_code;
+  if (f.scene.empty()) return flag_error(program, {"SCENE", "give a scene: sod | sedov"});
+  if (f.out.empty()) return flag_error(program, {"--out", "give the file to write"});
+  if (f.eta && !(*f.eta > 0)) return flag_error(program, {"--eta", message("must be > 0, got ", *f.eta)});
+  try {
+    if (f.scene == "sod") {
+      using Scene = programs::ProgramScene<1, CubicSpline>;
+      const double gamma = f.gamma_given.value_or(scenes::sod_gamma);
+      const auto left = f.left_text.empty() ? scenes::sod_left : parse_state("--left", f.left_text);
+      const auto right = f.right_text.empty() ? scenes::sod_right : parse_state("--right", f.right_text);
+      if (f.particles < 18 || f.particles > 100000000)
+        return flag_error(program, {"--particles", message("must lie in [18, 1e8], got ", f.particles)});
+      Scene::Eos eos;
+      eos.gamma = gamma;
+      auto st = scenes::shock_tube_1d<Scene>(left, right, std::size_t(f.particles), eos,
+                                             f.eta.value_or(scenes::ShockTubeDefaults::eta));
+      write_ic<1>(f.out, st.particles, st.box, "sod", gamma);
+    } else {
+      if (f.n < 4 || f.n > 1000) return flag_error(program, {"--n", message("must lie in [4, 1000], got ", f.n)});
+      const double gamma = f.gamma_given.value_or(5.0 / 3.0);
+      auto make = [&]<int D>() {
+        using Scene = programs::ProgramScene<D, CubicSpline>;
+        Box<D, double> box;
+        box.periodic.fill(true);
+        typename Scene::Eos eos;
+        eos.gamma = gamma;
+        auto blast = scenes::sedov_blast<Scene>(ics::cubic_lattice<D, double>(box, int(f.n)), box, scenes::SedovSetup{},
+                                                eos, f.eta.value_or(1.2));
+        write_ic<D>(f.out, blast.particles, box, "sedov", gamma);
+      };
+      if (f.dim == 2) make.template operator()<2>();
+      else make.template operator()<3>();
+    }
+  } catch (const FlagValueError& e) {
+    std::fprintf(stderr, "%s: error: %s\n", program.c_str(), e.what());
+    return bad_input;
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "%s: error: %s\n", program.c_str(), e.what());
+    return bad_input;
+  }
+  std::printf("%s: wrote %s (%s)\n", program.c_str(), f.out.c_str(), f.scene.c_str());
+  return 0;
+}
+
+// ---- sph info -------------------------------------------------------------------------------------
+
+int cmd_info(int argc, char** argv) {
+  CommandLine cl{"What a snapshot or initial-condition file holds", "sph info"};
+  std::string file;
+  cl.add("FILE", file, "the HDF5 file");
+  if (auto exit_code = cl.parse(argc, argv)) return *exit_code;
+  if (file.empty()) return flag_error(program, {"FILE", "give a file"});
+  try {
+    const FileHeader h = read_header(file);
+    std::printf("file: %s\n", file.c_str());
+    std::printf("dimension: %d\n", h.dimension);
+    const char* kinds[] = {"gas", "dark matter", "type 2", "type 3", "stars", "black holes"};
+    for (std::size_t t = 0; t < h.counts.size(); ++t)
+      if (h.counts[t] > 0) std::printf("PartType%zu (%s): %lld particles\n", t, t < 6 ? kinds[t] : "?", h.counts[t]);
+    std::printf("box size:");
+    for (double b : h.box) std::printf(" %g", b);
+    std::printf("\n");
+    auto show = [&]<int D>() {
+      using P = typename programs::ProgramScene<D, CubicSpline>::Particles;
+      io::SnapshotMeta meta;
+      io::ReadOptions ro;
+      ro.kernel_support = CubicSpline<D, double>::support;
+      ro.file_kernel_gamma = ro.kernel_support;
+      ro.missing_h = 1;
+      const P p = io::read_snapshot<P>(file, &meta, nullptr, ro);
+      std::printf("time: %.17g\n", meta.time);
+      std::printf("scene: %s\nkernel: %s (gamma %g), adiabatic index %g, eta %g\nviscosity: %s\n",
+                  meta.scene.empty() ? "(not named)" : meta.scene.c_str(), meta.kernel.c_str(), meta.kernel_gamma,
+                  meta.gamma, meta.eta, meta.viscosity.empty() ? "(not named)" : meta.viscosity.c_str());
+      std::printf("units (cgs): mass %g, length %g, time %g, current %g, temperature %g\n", meta.units.mass,
+                  meta.units.length, meta.units.time, meta.units.current, meta.units.temperature);
+      std::printf("periodic:");
+      for (int d = 0; d < D; ++d) std::printf(" %s", meta.periodic[std::size_t(d)] ? "yes" : "no");
+      std::printf("\n");
+      for (const auto& [k, v] : meta.params) std::printf("parameter %s: %s\n", k.c_str(), v.c_str());
+      std::printf("readable: yes (%zu gas particles)\n", p.size());
+    };
+    try {
+      if (h.dimension == 1) show.template operator()<1>();
+      else if (h.dimension == 2) show.template operator()<2>();
+      else if (h.dimension == 3) show.template operator()<3>();
+      else throw InputError(message("Header/Dimension = ", h.dimension));
+    } catch (const InputError& e) {
+      std::printf("readable: no (%s)\n", e.what());
+      return 1;
+    }
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "%s: error: %s\n", program.c_str(), e.what());
+    return bad_input;
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::string usage =
+      "usage: sph run PARAMS.yml [--out DIR] [--threads N] [--restart FILE]\n"
+      "       sph ic SCENE --out FILE [options]     (SCENE: sod | sedov)\n"
+      "       sph info FILE\n"
+      "       sph COMMAND --help                     the options of a command\n";
+  if (argc < 2) {
+    std::fprintf(stderr, "%s", usage.c_str());
+    return bad_input;
+  }
+  const std::string cmd = argv[1];
+  if (cmd == "--help" || cmd == "-h") {
+    std::printf("sph: run SPH problems from parameter files and initial-condition files\n%s", usage.c_str());
+    return 0;
+  }
+  if (cmd == "run") return cmd_run(argc - 1, argv + 1);
+  if (cmd == "ic") return cmd_ic(argc - 1, argv + 1);
+  if (cmd == "info") return cmd_info(argc - 1, argv + 1);
+  std::fprintf(stderr, "sph: error: unknown command '%s'\n%s", cmd.c_str(), usage.c_str());
+  return bad_input;
+}

@@ -1,0 +1,179 @@
+// The schema of `sph run` and the checks of its values (run_config.hpp).
+#include "params/run_config.hpp"
+
+#include <algorithm>
+
+#include "sph/core/errors.hpp"
+
+namespace sph::params {
+
+namespace {
+using K = ValueKind;
+
+Schema make_schema() {
+  Schema s;
+  // fallback nullptr: the key has no default.
+  auto key = [&](const char* section, const char* name, K kind, bool required, const char* fallback, const char* help) {
+    s.keys.push_back(
+        {section, name, kind, required, fallback ? std::optional<std::string>(fallback) : std::nullopt, help});
+  };
+  // Ours: what SWIFT fixes at compile time.
+  key("Scheme", "dimension", K::integer, false, nullptr,
+      "1, 2 or 3 (default: the initial conditions' Header/Dimension)");
+  key("Scheme", "kernel", K::text, false, "cubic", "gaussian | cubic | wendland-c2 | wendland-c4");
+  key("Scheme", "viscosity", K::text, false, "monaghan", "off | monaghan | balsara | morris-monaghan | cullen-dehnen");
+  key("Scheme", "viscosity_beta", K::number, false, "2", "Monaghan (1992) beta");
+  key("Scheme", "adiabatic_index", K::number, false, "1.6666666666666667", "gamma of the ideal gas");
+  key("Scheme", "xsph_epsilon", K::number, false, "0", "XSPH drift epsilon in [0, 1]; 0: off");
+  // SWIFT's.
+  key("InternalUnitSystem", "UnitMass_in_cgs", K::number, false, "1", "");
+  key("InternalUnitSystem", "UnitLength_in_cgs", K::number, false, "1", "");
+  key("InternalUnitSystem", "UnitVelocity_in_cgs", K::number, false, "1", "");
+  key("InternalUnitSystem", "UnitCurrent_in_cgs", K::number, false, "1", "");
+  key("InternalUnitSystem", "UnitTemp_in_cgs", K::number, false, "1", "");
+  key("TimeIntegration", "time_begin", K::number, true, nullptr, "start time of the run");
+  key("TimeIntegration", "time_end", K::number, true, nullptr, "end time of the run");
+  key("TimeIntegration", "dt_min", K::number, true, nullptr, "a step below it stops the run as unstable");
+  key("TimeIntegration", "dt_max", K::number, true, nullptr, "the largest step");
+  key("Snapshots", "basename", K::text, true, nullptr, "snapshots are BASENAME_NNNN.hdf5");
+  key("Snapshots", "time_first", K::number, false, "0", "");
+  key("Snapshots", "delta_time", K::number, true, nullptr, "time between snapshots");
+  key("Snapshots", "subdir", K::text, false, "", "directory of the snapshots, under the output directory");
+  key("Snapshots", "compression", K::integer, false, "0", "gzip level 1..9 of the particle datasets; 0: none");
+  key("Statistics", "delta_time", K::number, false, nullptr,
+      "time between lines of statistics.txt (default: every step)");
+  key("SPH", "resolution_eta", K::number, false, "1.2", "h = eta (m / rho)^(1/D)");
+  key("SPH", "CFL_condition", K::number, false, "0.3", "Courant factor in (0, 1]");
+  key("SPH", "viscosity_alpha", K::number, false, "1", "Monaghan (1992) alpha (the largest alpha with a switch)");
+  key("SPH", "viscosity_alpha_min", K::number, false, "0.1", "the floor of alpha with a switch");
+  key("SPH", "diffusion_alpha", K::number, false, "0", "Price (2008) artificial conductivity alpha_u; 0: off");
+  key("InitialConditions", "file_name", K::text, true, nullptr, "HDF5 file (SWIFT or GADGET layout)");
+  key("InitialConditions", "periodic", K::boolean, true, nullptr, "whether the box is periodic on every axis");
+  key("InitialConditions", "smoothing_length_scaling", K::number, false, "1", "factor on the file's smoothing lengths");
+  s.swift_ignored = {
+      {"InternalUnitSystem", {}},
+      {"TimeIntegration", {"max_dt_RMS_factor", "dt_RMS_use_gas_only"}},
+      {"Snapshots",
+       {"output_list_on", "output_list", "int_time_label_on", "scale_factor_first", "select_output_on", "select_output",
+        "UnitMass_in_cgs", "UnitLength_in_cgs", "UnitVelocity_in_cgs", "UnitCurrent_in_cgs", "UnitTemp_in_cgs",
+        "invoke_stf", "invoke_fof", "invoke_ps", "distributed", "lustre_OST_count", "run_on_dump", "dump_command"}},
+      {"Statistics",
+       {"time_first", "scale_factor_first", "energy_file_name", "timestep_file_name", "output_list_on", "output_list"}},
+      {"SPH",
+       {"h_max", "h_min", "h_tolerance", "max_volume_change", "max_ghost_iterations", "minimal_temperature",
+        "H_mass_fraction", "H_ionization_temperature", "initial_temperature", "use_mass_weighted_num_ngb",
+        "particle_splitting", "particle_splitting_mass_threshold", "viscosity_alpha_max", "viscosity_length",
+        "diffusion_beta", "diffusion_alpha_max", "diffusion_alpha_min"}},
+      {"InitialConditions",
+       {"replicate", "shift", "cleanup_h_factors", "cleanup_velocity_factors", "cleanup_smoothing_lengths",
+        "generate_gas_in_ics", "remap_ids", "metadata_group_name", "stars_smoothing_length"}},
+      {"Restarts",
+       {"enable", "save", "onexit", "subdir", "basename", "delta_hours", "stop_steps", "max_run_time",
+        "resubmit_on_exit", "resubmit_command", "lustre_OST_count"}},
+      {"Scheduler",
+       {"max_top_level_cells", "cell_max_size", "cell_sub_size_pair_hydro", "cell_sub_size_self_hydro",
+        "cell_sub_size_pair_grav", "cell_sub_size_self_grav", "cell_split_size", "cell_subdepth_diff_grav",
+        "cell_extra_parts", "cell_extra_gparts", "cell_extra_sparts", "max_size_pair_grav_sub", "tasks_per_cell",
+        "links_per_tasks", "mpi_message_limit", "nr_queues", "dependency_graph_frequency",
+        "task_level_output_frequency"}},
+      {"EoS", {"isothermal_internal_energy", "planetary_use_Til", "planetary_use_HM80"}},
+  };
+  s.refused = {{"Gravity", "self-gravity is not available in `sph run` yet (remove the section for a hydro-only run)"},
+               {"Cosmology", "comoving integration is not supported"}};
+  return s;
+}
+
+void require(bool ok, const ParameterFile& pf, const char* section, const char* key, const std::string& why) {
+  if (!ok) throw InputError(message(pf.where(section, key), ": ", why));
+}
+
+bool one_of(const std::string& v, std::initializer_list<const char*> allowed) {
+  return std::any_of(allowed.begin(), allowed.end(), [&](const char* a) { return v == a; });
+}
+
+RunConfig from(const ParameterFile& pf) {
+  RunConfig c;
+  c.dimension = pf.given("Scheme", "dimension") ? int(pf.integer("Scheme", "dimension")) : 0;
+  require(c.dimension == 0 || (c.dimension >= 1 && c.dimension <= 3), pf, "Scheme", "dimension",
+          message("must be 1, 2 or 3, got ", c.dimension));
+  c.kernel = pf.text("Scheme", "kernel");
+  require(one_of(c.kernel, {"gaussian", "cubic", "wendland-c2", "wendland-c4"}), pf, "Scheme", "kernel",
+          "'" + c.kernel + "' is none of gaussian, cubic, wendland-c2, wendland-c4");
+  c.viscosity = pf.text("Scheme", "viscosity");
+  require(one_of(c.viscosity, {"off", "monaghan", "balsara", "morris-monaghan", "cullen-dehnen"}), pf, "Scheme",
+          "viscosity", "'" + c.viscosity + "' is none of off, monaghan, balsara, morris-monaghan, cullen-dehnen");
+  c.viscosity_beta = pf.number("Scheme", "viscosity_beta");
+  require(c.viscosity_beta >= 0, pf, "Scheme", "viscosity_beta", "must be >= 0");
+  c.adiabatic_index = pf.number("Scheme", "adiabatic_index");
+  require(c.adiabatic_index > 1, pf, "Scheme", "adiabatic_index", "must be > 1");
+  c.xsph_epsilon = pf.number("Scheme", "xsph_epsilon");
+  require(c.xsph_epsilon >= 0 && c.xsph_epsilon <= 1, pf, "Scheme", "xsph_epsilon", "must lie in [0, 1]");
+
+  const char* units[] = {"UnitMass_in_cgs", "UnitLength_in_cgs", "UnitVelocity_in_cgs", "UnitCurrent_in_cgs",
+                         "UnitTemp_in_cgs"};
+  double* unit_values[] = {&c.unit_mass, &c.unit_length, &c.unit_velocity, &c.unit_current, &c.unit_temperature};
+  for (int k = 0; k < 5; ++k) {
+    *unit_values[k] = pf.number("InternalUnitSystem", units[k]);
+    require(*unit_values[k] > 0, pf, "InternalUnitSystem", units[k], "must be > 0");
+  }
+
+  c.time_begin = pf.number("TimeIntegration", "time_begin");
+  c.time_end = pf.number("TimeIntegration", "time_end");
+  require(c.time_end > c.time_begin, pf, "TimeIntegration", "time_end",
+          message("must be later than time_begin = ", c.time_begin));
+  c.dt_min = pf.number("TimeIntegration", "dt_min");
+  c.dt_max = pf.number("TimeIntegration", "dt_max");
+  require(c.dt_min > 0, pf, "TimeIntegration", "dt_min", "must be > 0");
+  require(c.dt_max >= c.dt_min, pf, "TimeIntegration", "dt_max", message("must be >= dt_min = ", c.dt_min));
+
+  c.basename = pf.text("Snapshots", "basename");
+  require(!c.basename.empty() && c.basename.find('/') == std::string::npos, pf, "Snapshots", "basename",
+          "must be a non-empty file name without '/' (Snapshots:subdir names a directory)");
+  c.time_first = pf.number("Snapshots", "time_first");
+  c.delta_time = pf.number("Snapshots", "delta_time");
+  require(c.delta_time > 0, pf, "Snapshots", "delta_time", "must be > 0");
+  c.subdir = pf.text("Snapshots", "subdir");
+  c.compression = int(pf.integer("Snapshots", "compression"));
+  require(c.compression >= 0 && c.compression <= 9, pf, "Snapshots", "compression",
+          message("must be a gzip level 0..9 (0: none), got ", c.compression));
+  c.statistics_delta_time = pf.given("Statistics", "delta_time") ? pf.number("Statistics", "delta_time") : 0;
+  require(c.statistics_delta_time >= 0, pf, "Statistics", "delta_time", "must be >= 0");
+
+  c.eta = pf.number("SPH", "resolution_eta");
+  require(c.eta > 0, pf, "SPH", "resolution_eta", "must be > 0");
+  c.cfl = pf.number("SPH", "CFL_condition");
+  require(c.cfl > 0 && c.cfl <= 1, pf, "SPH", "CFL_condition", "must lie in (0, 1]");
+  c.viscosity_alpha = pf.number("SPH", "viscosity_alpha");
+  require(c.viscosity_alpha >= 0, pf, "SPH", "viscosity_alpha", "must be >= 0");
+  c.viscosity_alpha_min = pf.number("SPH", "viscosity_alpha_min");
+  require(c.viscosity_alpha_min >= 0 && c.viscosity_alpha_min <= c.viscosity_alpha, pf, "SPH", "viscosity_alpha_min",
+          message("must lie in [0, viscosity_alpha = ", c.viscosity_alpha, "]"));
+  c.diffusion_alpha = pf.number("SPH", "diffusion_alpha");
+  require(c.diffusion_alpha >= 0, pf, "SPH", "diffusion_alpha", "must be >= 0");
+
+  c.file_name = pf.text("InitialConditions", "file_name");
+  require(!c.file_name.empty(), pf, "InitialConditions", "file_name", "must name a file");
+  c.periodic = pf.boolean("InitialConditions", "periodic");
+  c.smoothing_length_scaling = pf.number("InitialConditions", "smoothing_length_scaling");
+  require(c.smoothing_length_scaling > 0, pf, "InitialConditions", "smoothing_length_scaling", "must be > 0");
+
+  c.used = pf.used();
+  c.used_yaml = pf.used_yaml();
+  return c;
+}
+}  // namespace
+
+const Schema& run_schema() {
+  static const Schema s = make_schema();
+  return s;
+}
+
+RunConfig read_run_config(const std::filesystem::path& file, std::vector<std::string>* warnings) {
+  return from(ParameterFile::load(file, run_schema(), warnings));
+}
+
+RunConfig run_config_from_text(const std::string& text, const std::string& name, std::vector<std::string>* warnings) {
+  return from(ParameterFile::parse(text, name, run_schema(), warnings));
+}
+
+}  // namespace sph::params

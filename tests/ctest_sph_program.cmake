@@ -1,0 +1,92 @@
+# The `sph` program (src/apps/sph.cpp): `sph ic` then `sph run` on a parameter file reproduces the
+# sod_shock_tube program bit for bit; `sph info` reads what it wrote; every error path exits
+# with status 2 and one line naming the file, the line and the key (tests/cli_expect.sh), before
+# any step is taken.
+# Debian's python3 has h5py (SPH_SYSTEM_PYTHON, found in ctest_interop.cmake).
+if(NOT SPH_SYSTEM_PYTHON)
+  find_program(SPH_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+endif()
+if(TARGET sph_program AND TARGET sod_shock_tube AND SPH_SYSTEM_PYTHON)
+  set(_d ${CMAKE_CURRENT_BINARY_DIR}/sph_program)
+  set(_sph $<TARGET_FILE:sph_program>)
+  file(MAKE_DIRECTORY ${_d})
+  add_test(NAME "sph: ic sod" COMMAND ${_sph} ic sod --particles 360 --out ${_d}/sod.hdf5)
+  set_tests_properties("sph: ic sod" PROPERTIES FIXTURES_SETUP sph_ic LABELS "unit")
+  add_test(NAME "sph: run the Sod parameter file"
+    COMMAND ${_sph} run ${PROJECT_SOURCE_DIR}/examples/sod_shock_tube/params.yml --out ${_d}/run
+    WORKING_DIRECTORY ${_d})
+  set_tests_properties("sph: run the Sod parameter file" PROPERTIES FIXTURES_REQUIRED sph_ic FIXTURES_SETUP sph_run
+    LABELS "physics")
+  add_test(NAME "sph: sod_shock_tube at the same settings"
+    COMMAND $<TARGET_FILE:sod_shock_tube> --particles 360 --snapshots 2 --out ${_d}/example)
+  set_tests_properties("sph: sod_shock_tube at the same settings" PROPERTIES FIXTURES_SETUP sph_example
+    LABELS "physics")
+  add_test(NAME "sph: run reproduces sod_shock_tube exactly"
+    COMMAND ${SPH_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/sph_program/same_snapshot.py
+            ${_d}/run/sod_0002.hdf5 ${_d}/example/snapshot_0002.hdf5)
+  set_tests_properties("sph: run reproduces sod_shock_tube exactly" PROPERTIES
+    FIXTURES_REQUIRED "sph_run;sph_example" LABELS "physics")
+  add_test(NAME "sph: info reads the run's snapshot" COMMAND ${_sph} info ${_d}/run/sod_0002.hdf5)
+  set_tests_properties("sph: info reads the run's snapshot" PROPERTIES FIXTURES_REQUIRED sph_run LABELS "unit"
+    PASS_REGULAR_EXPRESSION "readable: yes \\([0-9]+ gas particles\\)")
+  add_test(NAME "sph: used_parameters.yml is written"
+    COMMAND ${CMAKE_COMMAND} -E cat ${_d}/run/used_parameters.yml)
+  set_tests_properties("sph: used_parameters.yml is written" PROPERTIES FIXTURES_REQUIRED sph_run LABELS "unit"
+    PASS_REGULAR_EXPRESSION "CFL_condition: 0.3")
+
+  add_test(NAME "sph: restart continues exactly"
+    COMMAND sh -c "${_sph} run ${PROJECT_SOURCE_DIR}/examples/sod_shock_tube/params.yml --out ${_d}/restarted --restart ${_d}/run/sod_0001.hdf5 >/dev/null && ${SPH_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/sph_program/same_snapshot.py ${_d}/restarted/sod_0002.hdf5 ${_d}/run/sod_0002.hdf5"
+    WORKING_DIRECTORY ${_d})
+  set_tests_properties("sph: restart continues exactly" PROPERTIES FIXTURES_REQUIRED sph_run LABELS "physics")
+  # SIGINT ends the run after the current step with a restart snapshot and status 4 (a run of
+  # many seconds, interrupted after one).
+  add_test(NAME "sph: SIGINT writes a restart snapshot and exits 4"
+    COMMAND sh -c "${_sph} ic sod --particles 2880 --out big.hdf5 >/dev/null && sed 's/file_name: sod.hdf5/file_name: big.hdf5/' ${PROJECT_SOURCE_DIR}/examples/sod_shock_tube/params.yml > big.yml && { ${_sph} run big.yml --out sigint >/dev/null 2>sigint.err & pid=$!; sleep 1; kill -INT $pid; wait $pid; rc=$?; cat sigint.err; test $rc -eq 4 && grep -q 'interrupted: restart snapshot written to sigint/sod_restart.hdf5' sigint.err && ${_sph} info sigint/sod_restart.hdf5 | grep -q 'readable: yes'; }"
+    WORKING_DIRECTORY ${_d})
+  set_tests_properties("sph: SIGINT writes a restart snapshot and exits 4" PROPERTIES LABELS "unit")
+
+  # A field with a NaN: the IC with one internal energy replaced.
+  add_test(NAME "sph: make an IC with a NaN"
+    COMMAND ${SPH_SYSTEM_PYTHON} -c
+      "import shutil,h5py; shutil.copy('${_d}/sod.hdf5','${_d}/nan.hdf5'); f=h5py.File('${_d}/nan.hdf5','r+'); d=f['PartType0/InternalEnergies']; v=d[...]; v[7]=float('nan'); d[...]=v")
+  set_tests_properties("sph: make an IC with a NaN" PROPERTIES FIXTURES_REQUIRED sph_ic FIXTURES_SETUP sph_nan
+    LABELS "unit")
+
+  # Error cases: the example's parameter file with one change each.
+  file(READ ${PROJECT_SOURCE_DIR}/examples/sod_shock_tube/params.yml _base)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/sod_shock_tube/params.yml)
+  function(sph_param_error name pattern from to)
+    string(MAKE_C_IDENTIFIER "${name}" _id)
+    string(REPLACE "${from}" "${to}" _text "${_base}")
+    file(WRITE ${_d}/${_id}.yml "${_text}")
+    add_test(NAME "sph: error: ${name}"
+      COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_expect.sh 2 "${pattern}" ${_sph} run ${_d}/${_id}.yml
+              --out ${_d}/errors/${_id} ${ARGN}
+      WORKING_DIRECTORY ${_d})
+    set_tests_properties("sph: error: ${name}" PROPERTIES FIXTURES_REQUIRED "sph_ic;sph_nan" LABELS "unit")
+  endfunction()
+  sph_param_error("unknown key" "unknown_key.yml:[0-9]+: unknown key SPH:CFL_condtion \\(closest known: 'CFL_condition'\\)"
+    "CFL_condition:" "CFL_condtion:")
+  sph_param_error("unknown section" "unknown section 'Snapshot' \\(closest known: 'Snapshots'\\)"
+    "Snapshots:" "Snapshot:")
+  sph_param_error("wrong type" "wrong_type.yml:[0-9]+: SPH:CFL_condition: expected a number, got 'fast'"
+    "CFL_condition: 0.3" "CFL_condition: fast")
+  sph_param_error("missing required key" "missing required key TimeIntegration:time_end"
+    "time_end: 0.2" "")
+  sph_param_error("value out of range" "value_out_of_range.yml:[0-9]+: SPH:CFL_condition: must lie in \\(0, 1\\]"
+    "CFL_condition: 0.3" "CFL_condition: 1.5")
+  sph_param_error("missing IC file" "'nothere.hdf5': no such file" "file_name: sod.hdf5" "file_name: nothere.hdf5")
+  sph_param_error("wrong dimension" "the file is 1-D but the scene is 3-D" "dimension: 1" "dimension: 3")
+  sph_param_error("NaN in a field" "InternalEnergies.*(NaN|nan|finite)" "file_name: sod.hdf5" "file_name: nan.hdf5")
+  sph_param_error("gravity not available" "section 'Gravity': self-gravity is not available"
+    "SPH:" "Gravity:\n  eta: 0.025\nSPH:")
+  add_test(NAME "sph: error: unwritable output directory"
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_expect.sh 2 "--out: .*/proc/sph-cannot-write-here" ${_sph} run
+            ${PROJECT_SOURCE_DIR}/examples/sod_shock_tube/params.yml --out /proc/sph-cannot-write-here
+    WORKING_DIRECTORY ${_d})
+  set_tests_properties("sph: error: unwritable output directory" PROPERTIES FIXTURES_REQUIRED sph_ic LABELS "unit")
+  add_test(NAME "sph: error: missing parameter file"
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_expect.sh 2 "parameter file '.*nothere.yml': cannot be read" ${_sph} run
+            ${_d}/nothere.yml)
+  set_tests_properties("sph: error: missing parameter file" PROPERTIES LABELS "unit")
+endif()
