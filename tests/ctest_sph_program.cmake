@@ -6,7 +6,7 @@
 if(NOT SPH_SYSTEM_PYTHON)
   find_program(SPH_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 endif()
-if(TARGET sph_program AND TARGET sod_shock_tube AND SPH_SYSTEM_PYTHON)
+if(TARGET sph_program AND TARGET sod_shock_tube AND TARGET sedov_blast AND SPH_SYSTEM_PYTHON)
   set(_d ${CMAKE_CURRENT_BINARY_DIR}/sph_program)
   set(_sph $<TARGET_FILE:sph_program>)
   file(MAKE_DIRECTORY ${_d})
@@ -44,6 +44,14 @@ if(TARGET sph_program AND TARGET sod_shock_tube AND SPH_SYSTEM_PYTHON)
     COMMAND sh -c "${_sph} ic sod --particles 2880 --out big.hdf5 >/dev/null && sed 's/file_name: sod.hdf5/file_name: big.hdf5/' ${PROJECT_SOURCE_DIR}/examples/sod_shock_tube/params.yml > big.yml && { ${_sph} run big.yml --out sigint >/dev/null 2>sigint.err & pid=$!; sleep 1; kill -INT $pid; wait $pid; rc=$?; cat sigint.err; test $rc -eq 4 && grep -q 'interrupted: restart snapshot written to sigint/sod_restart.hdf5' sigint.err && ${_sph} info sigint/sod_restart.hdf5 | grep -q 'readable: yes'; }"
     WORKING_DIRECTORY ${_d})
   set_tests_properties("sph: SIGINT writes a restart snapshot and exits 4" PROPERTIES LABELS "unit")
+
+  # The Sedov blast as a SWIFT user sets it up: an h5py script writes single-precision SWIFT
+  # initial conditions, a parameter file with SWIFT's keys; the shock radius is as close to
+  # Sedov-Taylor as the sedov_blast example's at the same resolution (swift_sedov.py says how).
+  add_test(NAME "sph: SWIFT-style Sedov blast"
+    COMMAND sh -c "${SPH_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/sph_program/swift_sedov.py ic sedov.hdf5 16 && ${_sph} run ${CMAKE_CURRENT_SOURCE_DIR}/sph_program/swift_sedov.yml --out sedov_run >/dev/null && $<TARGET_FILE:sedov_blast> --dim 3 --n 16 --kernel cubic --t-end 0.05 --snapshots 1 --out sedov_example >/dev/null && ${SPH_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/sph_program/swift_sedov.py check sedov_run/sedov_0001.hdf5 sedov_example/snapshot_0001.hdf5 0.05 16"
+    WORKING_DIRECTORY ${_d})
+  set_tests_properties("sph: SWIFT-style Sedov blast" PROPERTIES LABELS "physics")
 
   # A field with a NaN: the IC with one internal energy replaced.
   add_test(NAME "sph: make an IC with a NaN"

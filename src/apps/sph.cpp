@@ -175,7 +175,7 @@ int run_scene(const params::RunConfig& c, const RunFlags& f) {
   const Parameters<Scene> prm = parameters_of<Scene>(c);
   const fs::path out = f.out, snap_dir = c.subdir.empty() ? out : out / c.subdir;
   if (std::string why = prepare_output_dir(snap_dir); !why.empty()) throw InputError(message("--out: ", why));
-  io::SnapshotInfo info{.scene = program, .params = c.used};
+  io::SnapshotInfo info{.scene = c.run_name, .params = c.used};
   info.params["Scheme:dimension"] = std::to_string(D);
   for (const char* own : {"InitialConditions:periodic", "MetaData:run_name"}) info.params.erase(own);  // the writer's
   info.units = internal_units(c);
@@ -184,7 +184,7 @@ int run_scene(const params::RunConfig& c, const RunFlags& f) {
 
   std::optional<Simulation<Scene>> sim;
   if (!f.restart.empty()) {
-    io::RestartExpect expect{.scene = program};
+    io::RestartExpect expect{.scene = c.run_name};
     for (const auto& [k, v] : info.params)
       if (k.rfind("Scheme:", 0) == 0 || k.rfind("SPH:", 0) == 0) expect.params.emplace(k, v);
     sim.emplace(io::restart_from<Scene>(f.restart, prm, expect));

@@ -26,6 +26,7 @@ Schema make_schema() {
   key("Scheme", "adiabatic_index", K::number, false, "1.6666666666666667", "gamma of the ideal gas");
   key("Scheme", "xsph_epsilon", K::number, false, "0", "XSPH drift epsilon in [0, 1]; 0: off");
   // SWIFT's.
+  key("MetaData", "run_name", K::text, false, "sph", "the run's name (snapshots' Header/RunName)");
   key("InternalUnitSystem", "UnitMass_in_cgs", K::number, false, "1", "");
   key("InternalUnitSystem", "UnitLength_in_cgs", K::number, false, "1", "");
   key("InternalUnitSystem", "UnitVelocity_in_cgs", K::number, false, "1", "");
@@ -78,6 +79,7 @@ Schema make_schema() {
         "task_level_output_frequency"}},
       {"EoS", {"isothermal_internal_energy", "planetary_use_Til", "planetary_use_HM80"}},
   };
+  s.swift_ignored["MetaData"] = {};
   s.refused = {{"Gravity", "self-gravity is not available in `sph run` yet (remove the section for a hydro-only run)"},
                {"Cosmology", "comoving integration is not supported"}};
   return s;
@@ -93,6 +95,7 @@ bool one_of(const std::string& v, std::initializer_list<const char*> allowed) {
 
 RunConfig from(const ParameterFile& pf) {
   RunConfig c;
+  c.run_name = pf.text("MetaData", "run_name");
   c.dimension = pf.given("Scheme", "dimension") ? int(pf.integer("Scheme", "dimension")) : 0;
   require(c.dimension == 0 || (c.dimension >= 1 && c.dimension <= 3), pf, "Scheme", "dimension",
           message("must be 1, 2 or 3, got ", c.dimension));

@@ -13,6 +13,7 @@
 namespace sph::params {
 
 struct RunConfig {
+  std::string run_name = "sph";  ///< MetaData:run_name
   // Scheme (ours)
   int dimension = 3;
   std::string kernel = "cubic";        ///< gaussian | cubic | wendland-c2 | wendland-c4
