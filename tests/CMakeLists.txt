@@ -98,7 +98,10 @@ foreach(exe IN LISTS _executables)
     SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SPH_BINARY_DIR="${PROJECT_BINARY_DIR}")
   target_compile_options(${exe} PRIVATE ${SPH_TEST_OPT_FLAGS})
   set_target_properties(${exe} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${SPH_TEST_UNITY_BATCH_SIZE})
-  sph_use_pch(${exe})
+  # No precompiled header for the tests. With sph_pch (built with the build type's -O3) a test
+  # batch compiled as slowly as at -O3: GCC appears to take the optimisation level from the
+  # header, not from SPH_TEST_OPT_FLAGS. A header of their own saves about what it costs to
+  # build, their time being code generation (bench/README.md, build time).
   if(_io_${exe})
     target_link_libraries(${exe} PRIVATE sph::io)
   endif()
