@@ -26,6 +26,26 @@ if(TARGET sph_program AND TARGET sod_shock_tube AND TARGET sedov_blast AND SPH_S
             ${_d}/run/sod_0002.hdf5 ${_d}/example/snapshot_0002.hdf5)
   set_tests_properties("sph: run reproduces sod_shock_tube exactly" PROPERTIES
     FIXTURES_REQUIRED "sph_run;sph_example" LABELS "physics")
+  # The 2-D scenes: `sph ic` + `sph run examples/<program>/params.yml` (its end time shortened)
+  # against the program at the same size, bit for bit.
+  function(sph_reproduces program ic n t_end t_default)
+    file(READ ${PROJECT_SOURCE_DIR}/examples/${program}/params.yml _p)
+    set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/${program}/params.yml)
+    string(REPLACE "time_end: ${t_default}" "time_end: ${t_end}" _p "${_p}")
+    string(REPLACE "delta_time: ${t_default}" "delta_time: ${t_end}" _p "${_p}")
+    file(WRITE ${_d}/${program}.yml "${_p}")
+    add_test(NAME "sph: run reproduces ${program} exactly"
+      COMMAND sh -c "${_sph} ic ${ic} --n ${n} --out ${ic}.hdf5 >/dev/null && ${_sph} run ${program}.yml --out ${program}_run >/dev/null && $<TARGET_FILE:${program}> --n ${n} --t-end ${t_end} --snapshots 1 --out ${program}_example >/dev/null && ${SPH_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/sph_program/same_snapshot.py ${program}_run/${ic}_0001.hdf5 ${program}_example/snapshot_0001.hdf5"
+      WORKING_DIRECTORY ${_d})
+    set_tests_properties("sph: run reproduces ${program} exactly" PROPERTIES LABELS "physics")
+  endfunction()
+  if(TARGET gresho_vortex)
+    sph_reproduces(gresho_vortex gresho 24 0.05 1.0)
+  endif()
+  if(TARGET kelvin_helmholtz)
+    sph_reproduces(kelvin_helmholtz kelvin-helmholtz 32 0.05 1.5)
+  endif()
+
   add_test(NAME "sph: info reads the run's snapshot" COMMAND ${_sph} info ${_d}/run/sod_0002.hdf5)
   set_tests_properties("sph: info reads the run's snapshot" PROPERTIES FIXTURES_REQUIRED sph_run LABELS "unit"
     PASS_REGULAR_EXPRESSION "readable: yes \\([0-9]+ gas particles\\)")

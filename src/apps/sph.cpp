@@ -30,6 +30,8 @@
 
 #include "common/hydro_run.hpp"
 #include "params/run_config.hpp"
+#include "problems/gresho.hpp"
+#include "problems/kelvin_helmholtz.hpp"
 #include "problems/sedov.hpp"
 #include "problems/shock_tube.hpp"
 #include "sph/ics/lattice.hpp"
@@ -356,18 +358,22 @@ void write_ic(const fs::path& file, const typename programs::ProgramScene<D, Cub
 int cmd_ic(int argc, char** argv) {
   CommandLine cl{"Write the initial conditions of a built-in scene", "sph ic"};
   IcFlags f;
-  cl.add("SCENE", f.scene, "sod (any Riemann problem with --left/--right) | sedov").choices({"sod", "sedov"});
+  cl.add("SCENE", f.scene, "sod (any Riemann problem with --left/--right) | sedov | gresho | kelvin-helmholtz")
+      .choices({"sod", "sedov", "gresho", "kelvin-helmholtz"});
   cl.add("--out", f.out, "the file to write (HDF5, SWIFT's layout)");
   cl.add("--particles", f.particles, "sod: particles in the tube x in [-0.5, 0.5]").show_default();
   cl.add("--left", f.left_text, "sod: left state RHO,V,P (default 1,0,1)");
   cl.add("--right", f.right_text, "sod: right state RHO,V,P (default 0.125,0,0.1)");
   cl.add("--gamma", f.gamma_given, "adiabatic index (default: 1.4 for sod, 5/3 for sedov)");
   cl.add("--dim", f.dim, "sedov: 2 or 3").choices({2, 3}).show_default();
-  cl.add("--n", f.n, "sedov: particles per side").show_default();
+  cl.add("--n", f.n,
+         "particles per side (sedov, gresho: a cubic lattice) or across x in the light gas (kelvin-helmholtz)")
+      .show_default();
   cl.add("--eta", f.eta,
-         "h = eta (m/rho)^(1/D) of the first guess (default: 1.0 for sod, as sod_shock_tube; 1.2 for sedov)");
+         "h = eta (m/rho)^(1/D) of the first guess (default: as the scene's program with its default kernel: 1.0 sod, "
+         "1.2 sedov, 1.8 gresho and kelvin-helmholtz)");
   if (auto exit_code = cl.parse(argc, argv)) return *exit_code;
-  if (f.scene.empty()) return flag_error(program, {"SCENE", "give a scene: sod | sedov"});
+  if (f.scene.empty()) return flag_error(program, {"SCENE", "give a scene: sod | sedov | gresho | kelvin-helmholtz"});
   if (f.out.empty()) return flag_error(program, {"--out", "give the file to write"});
   if (f.eta && !(*f.eta > 0)) return flag_error(program, {"--eta", message("must be > 0, got ", *f.eta)});
   try {
@@ -383,6 +389,21 @@ int cmd_ic(int argc, char** argv) {
       auto st = scenes::shock_tube_1d<Scene>(left, right, std::size_t(f.particles), eos,
                                              f.eta.value_or(scenes::ShockTubeDefaults::eta));
       write_ic<1>(f.out, st.particles, st.box, "sod", gamma);
+    } else if (f.scene == "gresho" || f.scene == "kelvin-helmholtz") {
+      if (f.n < 4 || f.n > 100000) return flag_error(program, {"--n", message("must lie in [4, 100000], got ", f.n)});
+      using Scene = programs::ProgramScene<2, CubicSpline>;
+      Scene::Eos eos;
+      eos.gamma = f.gamma_given.value_or(5.0 / 3.0);
+      const double eta = f.eta.value_or(1.8);  // the programs' default kernel, Wendland C4
+      if (f.scene == "gresho") {
+        Box<2, double> box;
+        box.periodic = {true, true};
+        auto g = scenes::gresho_vortex<Scene>(ics::cubic_lattice<2, double>(box, int(f.n)), eos, eta);
+        write_ic<2>(f.out, g.particles, box, "gresho", eos.gamma);
+      } else {
+        auto kh = scenes::kelvin_helmholtz<Scene>(scenes::KelvinHelmholtzSetup{}, int(f.n), eos, eta);
+        write_ic<2>(f.out, kh.particles, kh.box, "kelvin-helmholtz", eos.gamma);
+      }
     } else {
       if (f.n < 4 || f.n > 1000) return flag_error(program, {"--n", message("must lie in [4, 1000], got ", f.n)});
       const double gamma = f.gamma_given.value_or(5.0 / 3.0);
@@ -469,7 +490,7 @@ int cmd_info(int argc, char** argv) {
 int main(int argc, char** argv) {
   const std::string usage =
       "usage: sph run PARAMS.yml [--out DIR] [--threads N] [--restart FILE]\n"
-      "       sph ic SCENE --out FILE [options]     (SCENE: sod | sedov)\n"
+      "       sph ic SCENE --out FILE [options]     (SCENE: sod | sedov | gresho | kelvin-helmholtz)\n"
       "       sph info FILE\n"
       "       sph COMMAND --help                     the options of a command\n";
   if (argc < 2) {
