@@ -1,5 +1,8 @@
-# A SWIFT user's parameter file for the 3-D Sedov blast (SWIFT's keys and values), plus the one
-# section SWIFT fixes when it is compiled (Scheme). tests/ctest_sph_program.cmake runs it.
+# The 3-D Sedov blast as a SWIFT user runs it: SWIFT's keys and values (some of them SWIFT's
+# only, which `sph run` ignores with a warning), plus the one section SWIFT fixes when it is
+# compiled (Scheme). In the working directory:
+#   python3 examples/sedov_blast/makeIC.py sedov.hdf5 32
+#   sph run examples/sedov_blast/params.yml --out output/sph_sedov
 MetaData:
   run_name: Sedov
 InternalUnitSystem:
