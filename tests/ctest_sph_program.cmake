@@ -65,11 +65,11 @@ if(TARGET sph_program AND TARGET sod_shock_tube AND TARGET sedov_blast AND SPH_S
     WORKING_DIRECTORY ${_d})
   set_tests_properties("sph: SIGINT writes a restart snapshot and exits 4" PROPERTIES LABELS "unit")
 
-  # The Sedov blast as a SWIFT user sets it up: an h5py script writes single-precision SWIFT
-  # initial conditions, a parameter file with SWIFT's keys; the shock radius is as close to
+  # The Sedov blast as a SWIFT user sets it up (examples/sedov_blast): an h5py script writes
+  # single-precision SWIFT initial conditions, a parameter file with SWIFT's keys; the shock radius is as close to
   # Sedov-Taylor as the sedov_blast example's at the same resolution (swift_sedov.py says how).
   add_test(NAME "sph: SWIFT-style Sedov blast"
-    COMMAND sh -c "${SPH_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/sph_program/swift_sedov.py ic sedov.hdf5 16 && ${_sph} run ${CMAKE_CURRENT_SOURCE_DIR}/sph_program/swift_sedov.yml --out sedov_run >/dev/null && $<TARGET_FILE:sedov_blast> --dim 3 --n 16 --kernel cubic --t-end 0.05 --snapshots 1 --out sedov_example >/dev/null && ${SPH_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/sph_program/swift_sedov.py check sedov_run/sedov_0001.hdf5 sedov_example/snapshot_0001.hdf5 0.05 16"
+    COMMAND sh -c "${SPH_SYSTEM_PYTHON} ${PROJECT_SOURCE_DIR}/examples/sedov_blast/makeIC.py sedov.hdf5 16 >/dev/null && ${_sph} run ${PROJECT_SOURCE_DIR}/examples/sedov_blast/params.yml --out sedov_run >/dev/null && $<TARGET_FILE:sedov_blast> --dim 3 --n 16 --kernel cubic --t-end 0.05 --snapshots 1 --out sedov_example >/dev/null && ${SPH_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/sph_program/swift_sedov.py check sedov_run/sedov_0001.hdf5 sedov_example/snapshot_0001.hdf5 0.05 16"
     WORKING_DIRECTORY ${_d})
   set_tests_properties("sph: SWIFT-style Sedov blast" PROPERTIES LABELS "physics")
 

@@ -1,11 +1,7 @@
 #!/usr/bin/env python3
-"""The Sedov blast the way a SWIFT user sets it up (tests/ctest_sph_program.cmake).
+"""The Sedov blast the way a SWIFT user sets it up (tests/ctest_sph_program.cmake): the initial
+conditions from examples/sedov_blast/makeIC.py, the run from examples/sedov_blast/params.yml.
 
-  swift_sedov.py ic FILE N        a SWIFT-format initial-condition file: N^3 particles on a cubic
-                                  lattice in the periodic unit box, rho0 = 1, at rest, p0 = 1e-6,
-                                  E = 1 shared equally by the particles within 2 dx of the centre;
-                                  single-precision fields, integer ParticleIDs, scalar BoxSize,
-                                  no Dimension attribute (3-D), no HydroScheme group
   swift_sedov.py check RUN EXAMPLE T N
                                   the shock radius of snapshot RUN (the `sph run` of that file) is
                                   as close to Sedov-Taylor's R(T) as the sedov_blast example's
@@ -20,38 +16,8 @@ import sys
 import h5py
 import numpy as np
 
-GAMMA, E0, RHO0, P0 = 5.0 / 3.0, 1.0, 1.0, 1e-6
+E0, RHO0 = 1.0, 1.0
 XI0 = 1.15167  # Sedov-Taylor constant for gamma = 5/3 in 3-D (Kamm & Timmes 2007, table)
-
-
-def write_ic(path, n):
-    dx = 1.0 / n
-    g = (np.arange(n) + 0.5) * dx
-    x, y, z = np.meshgrid(g, g, g, indexing="ij")
-    pos = np.stack([x.ravel(), y.ravel(), z.ravel()], axis=1)
-    m = RHO0 / n**3
-    u = np.full(len(pos), P0 / ((GAMMA - 1) * RHO0))
-    r = np.linalg.norm(pos - 0.5, axis=1)
-    hot = r < 2 * dx
-    u[hot] += E0 / (hot.sum() * m)
-    with h5py.File(path, "w") as f:
-        h = f.create_group("Header")
-        h.attrs["BoxSize"] = 1.0
-        h.attrs["NumPart_ThisFile"] = np.array([len(pos), 0, 0, 0, 0, 0], dtype=np.uint32)
-        h.attrs["NumPart_Total"] = np.array([len(pos), 0, 0, 0, 0, 0], dtype=np.uint32)
-        h.attrs["NumPart_Total_HighWord"] = np.zeros(6, dtype=np.uint32)
-        h.attrs["MassTable"] = np.zeros(6)
-        h.attrs["Time"] = 0.0
-        h.attrs["NumFilesPerSnapshot"] = 1
-        h.attrs["Flag_Entropy_ICs"] = 0
-        p = f.create_group("PartType0")
-        p.create_dataset("Coordinates", data=pos.astype(np.float32))
-        p.create_dataset("Velocities", data=np.zeros_like(pos, dtype=np.float32))
-        p.create_dataset("Masses", data=np.full(len(pos), m, dtype=np.float32))
-        p.create_dataset("SmoothingLength", data=np.full(len(pos), 1.2348 * dx, dtype=np.float32))
-        p.create_dataset("InternalEnergy", data=u.astype(np.float32))
-        p.create_dataset("ParticleIDs", data=np.arange(1, len(pos) + 1, dtype=np.int64))
-    print(f"wrote {path}: {len(pos)} particles, E = {E0} in {hot.sum()} of them")
 
 
 def shock_radius(path, n):
@@ -92,7 +58,4 @@ def check(run, example, t_end, n):
 
 
 if __name__ == "__main__":
-    if sys.argv[1] == "ic":
-        write_ic(sys.argv[2], int(sys.argv[3]))
-    else:
-        check(sys.argv[2], sys.argv[3], float(sys.argv[4]), int(sys.argv[5]))
+    check(sys.argv[2], sys.argv[3], float(sys.argv[4]), int(sys.argv[5]))
