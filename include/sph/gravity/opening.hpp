@@ -1,0 +1,69 @@
+#pragma once
+// When a tree node may stand for its particles: the multipole acceptance criterion of the
+// gravity walk (gravity/tree_gravity.hpp), and the run-time constants of self-gravity.
+//
+// A node k of mass M_k, centre of mass c_k and largest box side l_k is accepted for a whole
+// query group (a box B of particles) when every particle of B is far enough from it:
+//   geometric (Barnes & Hut 1986, Nature 324, 446):   l_k < theta d,
+//   relative (Springel 2005, MNRAS 364, 1105, eq. 18):  G M_k l_k^2 / d^4 <= alpha |a_old|,
+// with d the distance from c_k to the nearest point of B (so the test holds for every member)
+// and |a_old| the smallest acceleration of the group's particles at the previous evaluation
+// (the relative criterion falls back to the geometric one while that is unknown, i.e. zero).
+// Both also require the node's box to be farther than the softening support from B,
+//   gap(B, box_k) > H_max = support * max(h_max,k, h_max,B),
+// so that every pair the node stands for interacts through the Newtonian law the multipole
+// expansion assumes.
+#include <cmath>
+#include <cstddef>
+
+#include "sph/core/errors.hpp"
+
+namespace sph {
+
+enum class OpeningCriterion { geometric, relative };
+
+inline const char* name_of(OpeningCriterion c) { return c == OpeningCriterion::geometric ? "geometric" : "relative"; }
+
+template <class S = double>
+struct GravityParams {
+  S G = S(1);                                            ///< gravitational constant
+  OpeningCriterion criterion = OpeningCriterion::geometric;
+  S theta = S(0.5);                                      ///< geometric opening angle
+  S alpha = S(0.0025);                                   ///< relative criterion's tolerance
+  bool quadrupole = true;                                ///< false: monopoles only
+  std::size_t bucket_size = 16;                          ///< largest leaf of the gravity tree
+  std::size_t group_size = 32;                           ///< largest query group of the walk
+  /// Time step: dt <= eta sqrt(epsilon_i / |a_i|), epsilon_i the particle's softening (the
+  /// Plummer-equivalent epsilon of a collisionless particle, h of a gas particle).
+  S eta = S(0.2);
+  /// Plummer-equivalent softening of the collisionless particles (gravity/collisionless.hpp)
+  /// when they do not carry their own (their eps <= 0).
+  S epsilon = S(0);
+
+  void validate() const {
+    if (!(G > S(0)) || !std::isfinite(G)) throw InputError(message("GravityParams: G = ", G, " (must be positive)"));
+    if (!(theta > S(0) && theta <= S(1)))
+      throw InputError(message("GravityParams: theta = ", theta, " (must lie in (0, 1])"));
+    if (!(alpha > S(0)) || !std::isfinite(alpha))
+      throw InputError(message("GravityParams: alpha = ", alpha, " (must be positive and finite)"));
+    if (bucket_size == 0 || group_size == 0 || bucket_size > (1u << 20) || group_size > (1u << 20))
+      throw InputError(message("GravityParams: bucket_size = ", bucket_size, ", group_size = ", group_size,
+                               " (must lie in [1, 2^20])"));
+    if (!(eta > S(0) && eta <= S(1))) throw InputError(message("GravityParams: eta = ", eta, " (must lie in (0, 1])"));
+    if (!(epsilon >= S(0)) || !std::isfinite(epsilon))
+      throw InputError(message("GravityParams: epsilon = ", epsilon, " (must be finite and >= 0)"));
+  }
+};
+
+/// The acceptance test of the header comment. gap2: squared gap between the group box and the
+/// node box; soft2: H_max^2; d2: squared distance from c_k to the group box; size: l_k;
+/// a_old: the group's smallest previous |a| (0: unknown).
+template <class S>
+inline bool accept_node(const GravityParams<S>& prm, S gap2, S soft2, S d2, S size, S mass, S a_old) {
+  if (!(gap2 > soft2)) return false;
+  if (prm.criterion == OpeningCriterion::relative && a_old > S(0))
+    return prm.G * mass * size * size <= prm.alpha * a_old * d2 * d2;
+  return size * size < prm.theta * prm.theta * d2;
+}
+
+}  // namespace sph
