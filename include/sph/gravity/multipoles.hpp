@@ -27,7 +27,6 @@ struct NodeMoments {
   std::array<S, 3> com{};
   std::array<S, 6> quad{};  ///< Q_xx, Q_xy, Q_xz, Q_yy, Q_yz, Q_zz
   S size = 0;               ///< largest side of the node's bounding box
-  S bmax = 0;               ///< largest distance from com to a corner of the node's box
 };
 
 /// The moments of every node of `nodes` over particles whose coordinates, in the tree's order,
@@ -39,14 +38,8 @@ void upward_pass(const std::vector<TreeNode<3>>& nodes, const std::array<const S
   out.resize(nodes.size());
   const auto nn = static_cast<long long>(nodes.size());
   const auto finish = [&](const TreeNode<3>& nd, NodeMoments<S>& mo) {
-    S b2 = 0;
     mo.size = 0;
-    for (int d = 0; d < 3; ++d) {
-      mo.size = std::max(mo.size, S(nd.hi[d]) - S(nd.lo[d]));
-      const S e = std::max(mo.com[d] - S(nd.lo[d]), S(nd.hi[d]) - mo.com[d]);
-      b2 += e * e;
-    }
-    mo.bmax = std::sqrt(b2);
+    for (int d = 0; d < 3; ++d) mo.size = std::max(mo.size, S(nd.hi[d]) - S(nd.lo[d]));
   };
 #pragma omp parallel for schedule(static)
   for (long long kk = 0; kk < nn; ++kk) {

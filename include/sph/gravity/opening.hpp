@@ -4,11 +4,16 @@
 //
 // A node k of mass M_k, centre of mass c_k and largest box side l_k is accepted for a whole
 // query group (a box B of particles) when every particle of B is far enough from it:
-//   geometric (Barnes & Hut 1986, Nature 324, 446):   l_k < theta d,
+//   geometric (Barnes & Hut 1986, Nature 324, 446, with the distance taken box to box):
+//       l_k < theta g,   g = the gap between B and the node's box,
 //   relative (Springel 2005, MNRAS 364, 1105, eq. 18):  G M_k l_k^2 / d^4 <= alpha |a_old|,
-// with d the distance from c_k to the nearest point of B (so the test holds for every member)
-// and |a_old| the smallest acceleration of the group's particles at the previous evaluation
-// (the relative criterion falls back to the geometric one while that is unknown, i.e. zero).
+// with d the distance from c_k to the nearest point of B and |a_old| the smallest acceleration
+// of the group's particles at the previous evaluation (the relative criterion falls back to the
+// geometric one while that is unknown, i.e. zero). Both distances are lower bounds for every
+// member of B, so the test holds for each. The gap g is the smallest separation of any pair the
+// node stands for; it is stricter than Barnes & Hut's distance to c_k: that one lets the
+// relative error of the small forces near the centre of a uniform sphere exceed 2e-3 in its
+// 99th percentile at theta = 0.5 (tests/test_gravity_tree.cpp).
 // Both also require the node's box to be farther than the softening support from B,
 //   gap(B, box_k) > H_max = support * max(h_max,k, h_max,B),
 // so that every pair the node stands for interacts through the Newtonian law the multipole
@@ -63,7 +68,7 @@ inline bool accept_node(const GravityParams<S>& prm, S gap2, S soft2, S d2, S si
   if (!(gap2 > soft2)) return false;
   if (prm.criterion == OpeningCriterion::relative && a_old > S(0))
     return prm.G * mass * size * size <= prm.alpha * a_old * d2 * d2;
-  return size * size < prm.theta * prm.theta * d2;
+  return size * size < prm.theta * prm.theta * gap2;
 }
 
 }  // namespace sph

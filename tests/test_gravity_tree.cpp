@@ -1,0 +1,204 @@
+// The gravity tree walk (gravity/tree_gravity.hpp) against the all-pairs oracle with the same
+// softened law (gravity/direct.hpp), on 10^4 particles of three kinds: a Plummer sphere, a
+// uniform sphere and two clustered spheres of very different density. The uniform sphere's
+// total potential is also compared with -3/5 G M^2 / R, within the sampling error derived in
+// that case. The thread count does not change the result.
+// ctest-labels: unit gravity
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+#include "sph/gravity/direct.hpp"
+#include "sph/gravity/tree_gravity.hpp"
+#include "sph/ics/spheres.hpp"
+#include "sph/kernels/cubic_spline.hpp"
+
+namespace test_gravity_tree {
+
+namespace {
+
+using Kernel = sph::CubicSpline<3>;
+using Law = sph::SoftenedGravity<Kernel>;
+
+sph::GravitySources<double> sources_of(const sph::ics::SpherePoints& s, double epsilon) {
+  sph::GravitySources<double> src;
+  src.resize(s.size());
+  src.x = s.x;
+  src.m = s.m;
+  std::fill(src.h.begin(), src.h.end(), Law::plummer_equivalent_h(epsilon));
+  for (std::size_t i = 0; i < s.size(); ++i) src.origin[i] = i;
+  return src;
+}
+
+/// Plummer sphere, 10^4 particles, epsilon = 0.01 (Henon units).
+sph::GravitySources<double> plummer() { return sources_of(sph::ics::plummer_sphere(10000, 11), 0.01); }
+
+/// Uniform sphere R = M = 1, 10^4 particles, epsilon = 0.01.
+sph::GravitySources<double> uniform() { return sources_of(sph::ics::uniform_sphere(10000, 1.0, 1.0, 12), 0.01); }
+
+/// Two Plummer spheres: 7000 particles of scale 0.05 at (-1, 0, 0) and 3000 of scale 0.3 at
+/// (1, 0.5, 0), each of total mass 1/2 (a density contrast of about 10^2 at their centres),
+/// epsilon = 0.005.
+sph::GravitySources<double> clustered() {
+  const double a0 = 3 * std::numbers::pi / 16;
+  auto A = sph::ics::plummer_sphere(7000, 13), B = sph::ics::plummer_sphere(3000, 14);
+  sph::ics::SpherePoints s;
+  s.x.resize(3, 10000);
+  s.v.setZero(3, 10000);
+  s.m.resize(10000);
+  for (Eigen::Index i = 0; i < 7000; ++i) {
+    s.x.col(i) = A.x.col(i) * (0.05 / a0) + Eigen::Vector3d(-1, 0, 0);
+    s.m[std::size_t(i)] = 0.5 / 7000;
+  }
+  for (Eigen::Index i = 0; i < 3000; ++i) {
+    s.x.col(7000 + i) = B.x.col(i) * (0.3 / a0) + Eigen::Vector3d(1, 0.5, 0);
+    s.m[std::size_t(7000 + i)] = 0.5 / 3000;
+  }
+  return sources_of(s, 0.005);
+}
+
+struct Errors {
+  double p50, p99, max;
+};
+
+Errors force_errors(const sph::GravityField<double>& tree, const sph::GravityField<double>& exact) {
+  const auto n = exact.a.cols();
+  std::vector<double> e(static_cast<std::size_t>(n));
+  for (Eigen::Index i = 0; i < n; ++i)
+    e[std::size_t(i)] = (tree.a.col(i) - exact.a.col(i)).norm() / exact.a.col(i).norm();
+  std::sort(e.begin(), e.end());
+  const auto at = [&](double q) { return e[std::min(e.size() - 1, std::size_t(q * double(e.size())))]; };
+  return {at(0.5), at(0.99), e.back()};
+}
+
+sph::GravityField<double> tree_field(const sph::GravitySources<double>& src, double theta, bool quadrupole = true) {
+  sph::GravityParams<double> prm;
+  prm.theta = theta;
+  prm.quadrupole = quadrupole;
+  sph::TreeGravity<Kernel> tg(prm);
+  tg.build(src);
+  return tg.compute();
+}
+
+double total_potential(const sph::GravityField<double>& f, const sph::GravitySources<double>& src) {
+  long double w = 0;
+  for (std::size_t i = 0; i < src.size(); ++i) w += 0.5L * src.m[i] * f.phi[i];
+  return double(w);
+}
+
+void check_accuracy(const char* name, const sph::GravitySources<double>& src) {
+  const auto exact = sph::direct_gravity<Kernel>(src, 1.0);
+  const auto e = force_errors(tree_field(src, 0.5), exact);
+  INFO(name << ", theta = 0.5, quadrupoles: relative force error p50 = " << e.p50 << ", p99 = " << e.p99
+            << ", max = " << e.max);
+  CHECK(e.p99 <= 2e-3);
+  CHECK(e.max <= 2e-2);
+}
+
+}  // namespace
+
+TEST_CASE("tree gravity of a Plummer sphere matches direct summation at theta 0.5", "[gravity][tree]") {
+  check_accuracy("Plummer", plummer());
+}
+
+TEST_CASE("tree gravity of a uniform sphere matches direct summation at theta 0.5", "[gravity][tree]") {
+  check_accuracy("uniform sphere", uniform());
+}
+
+TEST_CASE("tree gravity of two clustered spheres matches direct summation at theta 0.5", "[gravity][tree]") {
+  check_accuracy("two clustered spheres", clustered());
+}
+
+TEST_CASE("tree force error falls as a power of theta, faster with quadrupoles", "[gravity][tree]") {
+  // Truncating the expansion after the quadrupole leaves the octupole, of relative size
+  // (l/d)^3 <~ theta^3; after the monopole, the quadrupole, (l/d)^2 (the dipole about the
+  // centre of mass vanishes). The fitted exponents of the p99 error must show that order.
+  const auto src = plummer();
+  const auto exact = sph::direct_gravity<Kernel>(src, 1.0);
+  const std::vector<double> thetas = {0.3, 0.4, 0.5, 0.7, 1.0};
+  const auto fit = [&](bool quadrupole) {
+    double sx = 0, sy = 0, sxx = 0, sxy = 0;
+    std::vector<double> p99;
+    for (double th : thetas) {
+      const double e = force_errors(tree_field(src, th, quadrupole), exact).p99;
+      p99.push_back(e);
+      const double x = std::log(th), y = std::log(e);
+      sx += x;
+      sy += y;
+      sxx += x * x;
+      sxy += x * y;
+    }
+    const double n = double(thetas.size());
+    for (std::size_t k = 1; k < p99.size(); ++k) CHECK(p99[k] > p99[k - 1]);
+    return std::pair{(n * sxy - sx * sy) / (n * sxx - sx * sx), p99};
+  };
+  const auto [pq, eq] = fit(true);
+  const auto [pm, em] = fit(false);
+  INFO("p99 error ~ theta^p: quadrupole p = " << pq << " (p99 at theta 0.3 ... 1: " << eq[0] << " " << eq[1] << " "
+                                              << eq[2] << " " << eq[3] << " " << eq[4] << "), monopole p = " << pm
+                                              << " (" << em[0] << " ... " << em[4] << ")");
+  CHECK(pq > 2.5);
+  CHECK(pm > 1.5);
+  CHECK(pq > pm + 0.5);
+  CHECK(eq[2] < 0.5 * em[2]);  // at theta 0.5, the quadrupole more than halves the error
+}
+
+TEST_CASE("uniform sphere potential energy matches direct summation and -3/5 G M^2 / R", "[gravity][tree]") {
+  // N independent uniform points in a sphere: W = -(G m^2) sum_{i<j} phi_ij is a U-statistic.
+  // Newtonian part: E[1/r_ij] = 6/(5R) gives E[W] = -(3/5) G M^2 (1 - 1/N) / R. Its variance
+  // (Hoeffding 1948) is (4/N) zeta_1 (N(N-1)/2)^2 (G m^2)^2 to leading order, with
+  // zeta_1 = Var_x[g(x)], g(x) = E_y[1/|x - y|] = (3R^2 - |x|^2)/(2R^3):
+  // E[g] = 6/(5R), E[g^2] = 51/(35 R^2), so zeta_1 = 3/(175 R^2) and the relative standard
+  // deviation of W is sigma = (5/6) sqrt(12/(175 N)) (2.2e-3 at N = 10^4).
+  // Softening: pairs closer than the support interact less strongly; for a kernel of second
+  // moment <r^2> = int r^2 W d^3r, int (phi_s + 1/r) d^3r = (2 pi/3) <r^2> (the k -> 0 limit of
+  // the transform of phi_s + 1/r, -4 pi (W~(k) - 1)/k^2), so E[W] rises by
+  // (G m^2/2) N (N-1) (2 pi/3) <r^2> / V (edge effects are of relative order H/R smaller).
+  const auto src = uniform();
+  const std::size_t n = src.size();
+  const double R = 1, M = 1, V = 4 * std::numbers::pi / 3, m = M / double(n);
+  const auto exact = sph::direct_gravity<Kernel>(src, 1.0);
+  const auto tree = tree_field(src, 0.5);
+  const double Wd = total_potential(exact, src), Wt = total_potential(tree, src);
+  // <r^2> of the kernel, integrated here from Kernel::W
+  const double h = src.h[0];
+  double r2W = 0;
+  for (int k = 0; k < 20000; ++k) {
+    const double r = (k + 0.5) * 2 * h / 20000;
+    r2W += 4 * std::numbers::pi * r * r * r * r * Kernel::W(r, h) * (2 * h / 20000);
+  }
+  const double expected =
+      -0.6 * M * M * (1 - 1.0 / double(n)) / R + 0.5 * m * m * double(n) * double(n - 1) * (2 * std::numbers::pi / 3) * r2W / V;
+  const double sigma = (5.0 / 6.0) * std::sqrt(12.0 / (175.0 * double(n)));
+  INFO("W tree = " << Wt << ", W direct = " << Wd << ", expected " << expected << " (-3/5 = -0.6), sampling sigma "
+                   << sigma << " relative; (W_direct - expected)/|expected| = " << (Wd - expected) / std::abs(expected));
+  CHECK(std::abs(Wt - Wd) <= 5e-4 * std::abs(Wd));
+  CHECK(std::abs(Wd - expected) <= 3 * sigma * std::abs(expected));
+}
+
+TEST_CASE("tree gravity does not depend on the thread count", "[gravity][tree][threads]") {
+#ifdef _OPENMP
+  const auto src = clustered();
+  const int saved = omp_get_max_threads();
+  omp_set_num_threads(1);
+  const auto one = tree_field(src, 0.6);
+  omp_set_num_threads(std::max(2, saved));
+  const auto many = tree_field(src, 0.6);
+  omp_set_num_threads(saved);
+  for (Eigen::Index i = 0; i < one.a.cols(); ++i) {
+    for (int d = 0; d < 3; ++d) REQUIRE(one.a(d, i) == many.a(d, i));
+    REQUIRE(one.phi[std::size_t(i)] == many.phi[std::size_t(i)]);
+  }
+#else
+  SUCCEED("built without OpenMP: one thread only");
+#endif
+}
+
+}  // namespace test_gravity_tree
