@@ -66,7 +66,7 @@ EXPONENTS = {
     "SmoothingLengths": (0, 1, 0), "Densities": (1, -3, 0), "Pressures": (1, -1, -2), "SoundSpeeds": (0, 1, -1),
     "GradHCorrections": (0, 0, 0), "ParticleIDs": (0, 0, 0), "InternalEnergies": (0, 2, -2),
     "InternalEnergyRates": (0, 2, -3), "ViscosityParameters": (0, 0, 0), "ViscosityParameterRates": (0, 0, -1),
-    "VelocityDivergences": (0, 0, -1), "VelocityCurls": (0, 0, -1),
+    "VelocityDivergences": (0, 0, -1), "VelocityCurls": (0, 0, -1), "Potentials": (0, 2, -2),
 }
 VECTORS = {"Coordinates", "Velocities", "Accelerations"}
 UNIT_NAMES = ["Unit mass in cgs (U_M)", "Unit length in cgs (U_L)", "Unit time in cgs (U_t)",

@@ -6,6 +6,7 @@
 #include <string_view>
 
 #include "sph/core/errors.hpp"
+#include "sph/gravity/opening.hpp"
 #include "sph/integrate/timestep.hpp"
 #include "sph/physics/forces.hpp"
 #include "sph/physics/options.hpp"
@@ -27,6 +28,8 @@ struct Parameters {
   SwitchParams<S> switches{};
   TimestepParams<S> time{};
   typename Scene::ExtraTermsTuple terms{};  ///< the scene's own terms (physics/pair_pass.hpp)
+  /// Self-gravity's constants (gravity/opening.hpp), for a scene with Fields::gravity only.
+  [[no_unique_address]] Optional<Scene::fields.gravity, GravityParams<S>> gravity{};
   /// Keep a copy of the state before each step; on an instability the engine returns to it
   /// (particles() and state() are then the last good step) before rethrowing. Off by default:
   /// the copy is a second particle store (as much memory again), and what a failed run must
@@ -42,6 +45,7 @@ struct Parameters {
     switches.validate(force.viscosity.alpha);
     time.validate();
     constexpr Fields F = Scene::fields;
+    if constexpr (F.gravity) gravity.validate();
     const auto refuse = [](const char* what, std::string_view value, const char* fields) {
       throw InputError(message("Parameters: ", what, " = ", value, " needs the particle field(s) ", fields,
                                ", which this scene does not store (add them to the Scene's Fields)"));

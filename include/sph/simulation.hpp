@@ -7,6 +7,9 @@
 //   -> next CFL step -> guards.
 // A restart (constructor with a RunState) takes every field as saved and continues bit-identically
 // to an uninterrupted run, provided the store is handed back in the order it was saved.
+// A scene with Fields::gravity adds self-gravity (gravity/module.hpp): collisionless particles
+// beside the gas, gravitational forces after the hydrodynamic ones, the gravitational time step;
+// every such addition below is marked "gravity".
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -16,6 +19,8 @@
 #include "sph/core/errors.hpp"
 #include "sph/core/page_allocator.hpp"
 #include "sph/core/reduction.hpp"
+#include "sph/gravity/module.hpp"
+#include "sph/integrate/diagnostics.hpp"
 #include "sph/integrate/guards.hpp"
 #include "sph/integrate/leapfrog.hpp"
 #include "sph/integrate/state.hpp"
@@ -57,6 +62,33 @@ class Simulation {
   Simulation(P particles, Parameters<Scene> prm, Box<D, S> box, const RunState& state,
              const Reduction& reduction = single_process());
 
+  // ---- gravity: a scene with Fields::gravity may also hold collisionless particles ----
+  /// Start a run with gas (may be empty) and collisionless particles.
+  Simulation(P gas, Collisionless<S> stars, Parameters<Scene> prm, Box<D, S> box,
+             const Reduction& reduction = single_process())
+    requires(F.gravity);
+  /// Restart with gas and collisionless particles as saved (in the order saved).
+  Simulation(P gas, Collisionless<S> stars, Parameters<Scene> prm, Box<D, S> box, const RunState& state,
+             const Reduction& reduction = single_process())
+    requires(F.gravity);
+  const Collisionless<S>& collisionless() const
+    requires(F.gravity)
+  {
+    return gravity_.stars;
+  }
+  Collisionless<S>& collisionless()
+    requires(F.gravity)
+  {
+    return gravity_.stars;
+  }
+  /// Conserved totals (integrate/diagnostics.hpp) of the gas and, with gravity, of the
+  /// collisionless particles; the potential energy included.
+  Conserved<D, S> totals() const {
+    Conserved<D, S> c = conserved(p_, ParticleSet{}, *reduce_);
+    if constexpr (F.gravity) add_conserved(c, gravity_.stars, *reduce_);
+    return c;
+  }
+
   /// One KDK step of the CFL size; returns the dt taken.
   S step() { return step_with(S(state_.dt_next), false, 0.0); }
 
@@ -90,6 +122,9 @@ class Simulation {
 
  private:
   void validate_setup();
+  void start();
+  /// The CFL step, and with gravity the gravitational step too.
+  Timestep<S> next_timestep(S dt_previous);
 
   S step_with(S dt, bool landing, double t_land);
 
@@ -129,6 +164,9 @@ class Simulation {
   HalfStep<P> half_{};
   P backup_{};
   RunState backup_state_{};
+  // gravity: the module, and its particles' copy for keep_last_good
+  [[no_unique_address]] Optional<F.gravity, GravityModule<Scene>> gravity_{};
+  [[no_unique_address]] Optional<F.gravity, Collisionless<S>> backup_stars_{};
 };
 
 // ---- the members that do the work, out of the class: compiled once per scene in the engine
@@ -137,6 +175,32 @@ class Simulation {
 template <class Scene>
 Simulation<Scene>::Simulation(P particles, Parameters<Scene> prm, Box<D, S> box, const Reduction& reduction)
     : p_(std::move(particles)), prm_(prm), box_(box), reduce_(&reduction) {
+  start();
+}
+
+template <class Scene>
+Simulation<Scene>::Simulation(P gas, Collisionless<S> stars, Parameters<Scene> prm, Box<D, S> box,
+                              const Reduction& reduction)
+  requires(F.gravity)
+    : p_(std::move(gas)), prm_(prm), box_(box), reduce_(&reduction) {
+  gravity_.stars = std::move(stars);
+  start();
+}
+
+template <class Scene>
+Simulation<Scene>::Simulation(P gas, Collisionless<S> stars, Parameters<Scene> prm, Box<D, S> box,
+                              const RunState& state, const Reduction& reduction)
+  requires(F.gravity)
+    : p_(std::move(gas)), prm_(prm), box_(box), state_(state), reduce_(&reduction) {
+  gravity_.stars = std::move(stars);
+  validate_setup();
+  if (!(state_.dt_next > 0) || !std::isfinite(state_.dt_next))
+    throw InputError(message("Simulation restart: RunState dt_next = ", state_.dt_next,
+                             " (must be positive: the state was not saved by a running engine)"));
+}
+
+template <class Scene>
+void Simulation<Scene>::start() {
   validate_setup();
   const SerialBelow serial(p_.size());
   if constexpr (F.alpha)
@@ -152,7 +216,7 @@ Simulation<Scene>::Simulation(P particles, Parameters<Scene> prm, Box<D, S> box,
   order_and_index();
   evaluate(S(0), true);
   finish();
-  const auto ts = cfl_timestep(p_, vsig_, prm_.time, S(0), ParticleSet{}, *reduce_);
+  const auto ts = next_timestep(S(0));
   state_.dt_next = double(ts.dt);
   check_state(p_, state_.step, state_.time);
   check_timestep(p_, ts, prm_.time.dt_min, vsig_, state_.step, state_.time);
@@ -166,6 +230,16 @@ Simulation<Scene>::Simulation(P particles, Parameters<Scene> prm, Box<D, S> box,
   if (!(state_.dt_next > 0) || !std::isfinite(state_.dt_next))
     throw InputError(message("Simulation restart: RunState dt_next = ", state_.dt_next,
                              " (must be positive: the state was not saved by a running engine)"));
+}
+
+template <class Scene>
+Timestep<typename Simulation<Scene>::S> Simulation<Scene>::next_timestep(S dt_previous) {
+  auto ts = cfl_timestep(p_, vsig_, prm_.time, dt_previous, ParticleSet{}, *reduce_);
+  if constexpr (F.gravity) {  // gravity
+    const auto tg = gravity_.timestep(p_, prm_.gravity, prm_.time.dt_min, *reduce_, state_.step, state_.time);
+    if (tg.dt < ts.dt) ts = tg;
+  }
+  return ts;
 }
 
 template <class Scene>
@@ -193,7 +267,8 @@ void Simulation<Scene>::validate_setup() {
       throw InputError(message("Simulation: box axis ", d, " has lo = ", box_.lo[d], " >= hi = ", box_.hi[d]));
   }
   p_.validate("Simulation: initial particles");
-  if (p_.empty()) throw InputError("Simulation: no particles");
+  if constexpr (F.gravity) gravity_.check_setup(box_, p_, prm_.gravity);  // gravity: gas may be empty
+  else if (p_.empty()) throw InputError("Simulation: no particles");
   for (std::size_t i = 0; i < p_.size(); ++i) {
     const auto c = static_cast<Eigen::Index>(i);
     for (int d = 0; d < D; ++d) {
@@ -221,10 +296,13 @@ typename Simulation<Scene>::S Simulation<Scene>::step_with(S dt, bool landing, d
   if (prm_.keep_last_good) {
     backup_ = p_;
     backup_state_ = state_;
+    if constexpr (F.gravity) backup_stars_ = gravity_.stars;
   }
   try {
     kick(p_, S(0.5) * dt, rates());
+    if constexpr (F.gravity) gravity_.kick(S(0.5) * dt);
     drift(p_, dt, box_);
+    if constexpr (F.gravity) gravity_.drift(dt, state_.step + 1, state_.time);
     check_drift(p_, box_, state_.step + 1, state_.time);
     order_and_index();  // reorders the store: from here on, indices are the new ones
     half_.save(p_, rates());
@@ -247,11 +325,12 @@ typename Simulation<Scene>::S Simulation<Scene>::step_with(S dt, bool landing, d
     }
     release(divv_prev_);  // needed by the evaluations of this step only
     release(alpha_prev_);
+    if constexpr (F.gravity) gravity_.kick(S(0.5) * dt);  // the collisionless particles' final kick
     finish();
     ++state_.step;
     state_.time = landing ? t_land : state_.time + double(dt);
     state_.dt = double(dt);
-    const auto ts = cfl_timestep(p_, vsig_, prm_.time, S(state_.dt_next), ParticleSet{}, *reduce_);
+    const auto ts = next_timestep(S(state_.dt_next));
     state_.dt_next = double(ts.dt);
     check_state(p_, state_.step, state_.time);
     check_timestep(p_, ts, prm_.time.dt_min, vsig_, state_.step, state_.time);
@@ -259,6 +338,7 @@ typename Simulation<Scene>::S Simulation<Scene>::step_with(S dt, bool landing, d
     if (prm_.keep_last_good) {
       p_ = backup_;
       state_ = backup_state_;
+      if constexpr (F.gravity) gravity_.stars = backup_stars_;
     }
     throw;
   }
@@ -272,7 +352,11 @@ void Simulation<Scene>::evaluate(S dt, bool initial, bool first_of_step) {
   apply_eos(prm_.eos, p_);
   update_switches(dt, initial);
   ForceScratch<S> scratch;  // per evaluation: its memory is returned after the pass
+  if constexpr (F.gravity) gravity_.remember_accelerations(p_, prm_.gravity);
   compute_forces<Kernel>(p_, finder_, prm_.physics, prm_.force, vsig_, scratch, prm_.terms);
+  if constexpr (F.gravity)  // gravity: added to the hydrodynamic a
+    gravity_.add_forces(p_, finder_, prm_.gravity,
+                        prm_.physics.adaptive_h && prm_.physics.density == DensityMethod::summation);
 }
 
 template <class Scene>

@@ -13,6 +13,7 @@ struct Fields {
   bool alpha = false;               ///< per-particle viscosity alpha (viscosity switch)
   bool velocity_gradients = false;  ///< div v and |curl v| (Balsara / Cullen-Dehnen switches)
   bool alpha_rate = false;          ///< d alpha/dt (Morris-Monaghan; Cullen-Dehnen sets alpha directly)
+  bool gravity = false;             ///< self-gravity (gravity/module.hpp): potential phi; collisionless particles
 
   friend constexpr bool operator==(const Fields&, const Fields&) = default;
 };

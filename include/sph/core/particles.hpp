@@ -46,6 +46,7 @@ class Particles {
   [[no_unique_address]] Optional<F.alpha_rate, Scalars> dalpha;         ///< d alpha/dt
   [[no_unique_address]] Optional<F.velocity_gradients, Scalars> divv;   ///< div v
   [[no_unique_address]] Optional<F.velocity_gradients, Scalars> curlv;  ///< |curl v|
+  [[no_unique_address]] Optional<F.gravity, Scalars> phi;               ///< gravitational potential per unit mass
 
   Particles() = default;
   explicit Particles(std::size_t n) { resize(n); }
@@ -89,6 +90,7 @@ class Particles {
       f("divv", s.divv...);
       f("curlv", s.curlv...);
     }
+    if constexpr (F.gravity) f("phi", s.phi...);
   }
 
   /// Resize every field to n particles; new particles get zeroes (h, m, rho zero too: they
@@ -193,6 +195,7 @@ class Particles {
     if constexpr (F.alpha) b += sizeof(S);
     if constexpr (F.alpha_rate) b += sizeof(S);
     if constexpr (F.velocity_gradients) b += 2 * sizeof(S);
+    if constexpr (F.gravity) b += sizeof(S);
     return b;
   }
 

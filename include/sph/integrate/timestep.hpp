@@ -59,7 +59,8 @@ enum class TimestepCriterion {
   energy,
   growth,
   maximum,
-  elsewhere  ///< a smaller step came from another process's particles, through the Reduction
+  elsewhere,  ///< a smaller step came from another process's particles, through the Reduction
+  gravity     ///< dt <= eta sqrt(epsilon / |a|) (gravity/module.hpp)
 };
 
 inline const char* to_string(TimestepCriterion c) {
@@ -70,6 +71,7 @@ inline const char* to_string(TimestepCriterion c) {
     case TimestepCriterion::growth: return "growth limit";
     case TimestepCriterion::maximum: return "dt_max";
     case TimestepCriterion::elsewhere: return "another process's";
+    case TimestepCriterion::gravity: return "gravitational";
   }
   return "?";
 }

@@ -27,7 +27,7 @@ struct FieldLayout {
   std::string_view description;
 };
 
-inline constexpr std::array<FieldLayout, 18> field_layouts{{
+inline constexpr std::array<FieldLayout, 19> field_layouts{{
     {"x", "Coordinates", "", {0, 1, 0, 0, 0}, "Positions of the particles"},
     {"v", "Velocities", "", {0, 1, -1, 0, 0}, "Velocities of the particles"},
     {"a", "Accelerations", "Acceleration", {0, 1, -2, 0, 0}, "Hydrodynamic accelerations dv/dt"},
@@ -55,6 +55,7 @@ inline constexpr std::array<FieldLayout, 18> field_layouts{{
     {"dalpha", "ViscosityParameterRates", "", {0, 0, -1, 0, 0}, "Rates of change of the viscosity coefficients"},
     {"divv", "VelocityDivergences", "", {0, 0, -1, 0, 0}, "Velocity divergences div v"},
     {"curlv", "VelocityCurls", "", {0, 0, -1, 0, 0}, "Magnitudes of the velocity curls |curl v|"},
+    {"phi", "Potentials", "", {0, 2, -2, 0, 0}, "Gravitational potentials per unit mass (self term included)"},
 }};
 
 /// The layout of a store field; a field without one is a programming error (a field added to

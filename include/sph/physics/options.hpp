@@ -82,6 +82,7 @@ constexpr Fields operator|(Fields a, const Fields& b) {
   a.alpha = a.alpha || b.alpha;
   a.velocity_gradients = a.velocity_gradients || b.velocity_gradients;
   a.alpha_rate = a.alpha_rate || b.alpha_rate;
+  a.gravity = a.gravity || b.gravity;
   return a;
 }
 
