@@ -161,20 +161,30 @@ class TreeGravity {
             const std::uint32_t i = g0 + k;
             const S xi = xs[0][i], yi = xs[1][i], zi = xs[2][i], hii = hinv[k];
             S ax = 0, ay = 0, az = 0, ph = 0;
+            const S hi = h[i];
             for (std::uint32_t j = j0; j < j1; ++j) {
               if (j == i) continue;
               const S dx = xi - xs[0][j], dy = yi - xs[1][j], dz = zi - xs[2][j];
               const S r2 = dx * dx + dy * dy + dz * dz;
               const S r = std::sqrt(r2);
-              S pi, fi, pj, fj;
-              Law::pair(r2, r, hii, pi, fi);
-              Law::pair(r2, r, S(1) / h[j], pj, fj);
-              const S w = S(0.5) * m[j];
-              const S f = w * (fi + fj);
+              const S hm = support * std::max(hi, h[j]);
+              S f, p;
+              if (r2 >= hm * hm) {  // both laws Newtonian: phi_ij = -1/r
+                const S ri = S(1) / r;
+                p = -m[j] * ri;
+                f = m[j] * ri * ri * ri;
+              } else {
+                S pi, fi, pj, fj;
+                Law::pair(r2, r, hii, pi, fi);
+                Law::pair(r2, r, S(1) / h[j], pj, fj);
+                const S w = S(0.5) * m[j];
+                f = w * (fi + fj);
+                p = w * (pi + pj);
+              }
               ax -= f * dx;
               ay -= f * dy;
               az -= f * dz;
-              ph += w * (pi + pj);
+              ph += p;
             }
             acc[3 * k] += ax;
             acc[3 * k + 1] += ay;
