@@ -1,0 +1,221 @@
+// needs: cli
+// Self-gravity benchmark (issue 15): the tree force of gravity/tree_gravity.hpp (build with the
+// Morton order, upward pass, walk) against direct summation with the same softened law
+// (gravity/direct.hpp), on the same particles: a Plummer sphere (Henon units) or a uniform
+// sphere (R = M = 1), N particles, Plummer-equivalent softening --eps, the geometric criterion at
+// each --theta, quadrupoles on (or --monopole).
+//
+//   bench_gravity [--n 1e4,1e5,1e6] [--dist plummer,uniform-sphere] [--theta 0.5,0.7]
+//                 [--threads 1,2] [--sample 1000] [--eps 0.01] [--repeat 3] [--direct-max 2e5]
+//
+// Errors: |a_tree - a_direct| / |a_direct| on a random sample of --sample particles (direct
+// summation at those particles only, over all N), percentiles 50, 99 and the maximum. Times: the
+// best of --repeat runs, per particle. Direct summation is timed on the sample and scaled to
+// per particle (N sources each), for N <= --direct-max. One JSON object per measurement and line,
+// keys code (ours, direct), dist, n, theta, threads, us_per_particle, build_us_per_particle,
+// walk_us_per_particle, err_p50, err_p99, err_max, bytes_per_particle, interactions_per_particle.
+// Run it alone on the machine: the timings mean nothing on shared cores.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+#include "sph/gravity/direct.hpp"
+#include "sph/gravity/tree_gravity.hpp"
+#include "sph/ics/spheres.hpp"
+#include "sph/kernels/cubic_spline.hpp"
+
+namespace {
+
+using Kernel = sph::CubicSpline<3>;
+using Law = sph::SoftenedGravity<Kernel>;
+using clock_type = std::chrono::steady_clock;
+
+template <class T>
+std::vector<T> parse_list(const std::string& s) {
+  std::vector<T> out;
+  std::stringstream ss(s);
+  std::string item;
+  while (std::getline(ss, item, ',')) out.push_back(T(std::stod(item)));
+  return out;
+}
+std::vector<std::string> parse_words(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  std::string item;
+  while (std::getline(ss, item, ',')) out.push_back(item);
+  return out;
+}
+
+double seconds_since(clock_type::time_point t0) {
+  return std::chrono::duration<double>(clock_type::now() - t0).count();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"tree gravity against direct summation", "bench_gravity"};
+  std::string ns = "1e4", dists = "plummer,uniform-sphere", thetas = "0.5,0.7", threads_s = "1";
+  std::size_t sample = 1000;
+  double eps = 0.01, direct_max = 2e5;
+  int repeat = 3;
+  bool monopole = false;
+  app.add_option("--n", ns, "particle counts, comma separated");
+  app.add_option("--dist", dists, "plummer, uniform-sphere")->check([](const std::string& s) {
+    for (const auto& w : parse_words(s))
+      if (w != "plummer" && w != "uniform-sphere") return "unknown distribution '" + w + "'";
+    return std::string();
+  });
+  app.add_option("--theta", thetas, "opening angles in (0, 1], comma separated");
+  app.add_option("--threads", threads_s, "thread counts, comma separated");
+  app.add_option("--sample", sample, "particles whose force error is measured")->check(CLI::Range(1, 1 << 30));
+  app.add_option("--eps", eps, "Plummer-equivalent softening")->check(CLI::PositiveNumber);
+  app.add_option("--repeat", repeat, "timed runs per measurement (the best is kept)")->check(CLI::Range(1, 1000));
+  app.add_option("--direct-max", direct_max, "largest N for which direct summation is timed");
+  app.add_flag("--monopole", monopole, "monopoles only (no quadrupoles)");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  std::vector<double> nlist, tlist;
+  std::vector<int> thlist;
+  try {
+    nlist = parse_list<double>(ns);
+    tlist = parse_list<double>(thetas);
+    thlist = parse_list<int>(threads_s);
+  } catch (const std::exception&) {
+    std::fprintf(stderr, "bench_gravity: error: --n, --theta and --threads take comma-separated numbers\n");
+    return 2;
+  }
+  for (double th : tlist)
+    if (!(th > 0 && th <= 1)) {
+      std::fprintf(stderr, "bench_gravity: error: --theta %g must lie in (0, 1]\n", th);
+      return 2;
+    }
+  for (const auto& dist : parse_words(dists)) {
+    for (double nd : nlist) {
+      const auto n = std::size_t(nd);
+      if (n < 2) {
+        std::fprintf(stderr, "bench_gravity: error: --n %g must be at least 2\n", nd);
+        return 2;
+      }
+      const auto pts = dist == "plummer" ? sph::ics::plummer_sphere(n, 1) : sph::ics::uniform_sphere(n, 1.0, 1.0, 1);
+      sph::GravitySources<double> src;
+      src.resize(n);
+      src.x = pts.x;
+      src.m = pts.m;
+      for (std::size_t i = 0; i < n; ++i) {
+        src.h[i] = Law::plummer_equivalent_h(eps);
+        src.origin[i] = i;
+      }
+      // the sample and its exact forces: direct summation at the sampled particles only
+      std::mt19937_64 rng(2);
+      std::vector<std::size_t> idx(n);
+      for (std::size_t i = 0; i < n; ++i) idx[i] = i;
+      std::shuffle(idx.begin(), idx.end(), rng);
+      idx.resize(std::min(sample, n));
+      std::vector<Eigen::Vector3d> exact(idx.size());
+      {
+#pragma omp parallel for schedule(dynamic, 4)
+        for (long long kk = 0; kk < static_cast<long long>(idx.size()); ++kk) {
+          const auto k = static_cast<std::size_t>(kk);
+          const std::size_t i = idx[k];
+          Eigen::Vector3d a = Eigen::Vector3d::Zero();
+          const double hii = 1 / src.h[i];
+          for (std::size_t j = 0; j < n; ++j) {
+            if (j == i) continue;
+            const Eigen::Vector3d r = src.x.col(Eigen::Index(i)) - src.x.col(Eigen::Index(j));
+            const double r2 = r.squaredNorm(), rr = std::sqrt(r2);
+            double pi, fi, pj, fj;
+            Law::pair(r2, rr, hii, pi, fi);
+            Law::pair(r2, rr, 1 / src.h[j], pj, fj);
+            a -= 0.5 * src.m[j] * (fi + fj) * r;
+          }
+          exact[k] = a;
+        }
+      }
+      for (int th : thlist) {
+#ifdef _OPENMP
+        omp_set_num_threads(std::max(1, th));
+#endif
+        if (double(n) <= direct_max) {
+          // time direct summation at these threads on the sample, scaled to per particle
+          const auto t0 = clock_type::now();
+          double sink = 0;
+#pragma omp parallel for schedule(dynamic, 4) reduction(+ : sink)
+          for (long long kk = 0; kk < static_cast<long long>(idx.size()); ++kk) {
+            const std::size_t i = idx[static_cast<std::size_t>(kk)];
+            const double hii = 1 / src.h[i];
+            double ax = 0;
+            for (std::size_t j = 0; j < n; ++j) {
+              if (j == i) continue;
+              const Eigen::Vector3d r = src.x.col(Eigen::Index(i)) - src.x.col(Eigen::Index(j));
+              const double r2 = r.squaredNorm(), rr = std::sqrt(r2);
+              double pi, fi, pj, fj;
+              Law::pair(r2, rr, hii, pi, fi);
+              Law::pair(r2, rr, 1 / src.h[j], pj, fj);
+              ax -= 0.5 * src.m[j] * (fi + fj) * r[0];
+            }
+            sink += ax;
+          }
+          const double t = seconds_since(t0);
+          std::printf(
+              "{\"code\": \"direct\", \"dist\": \"%s\", \"n\": %zu, \"theta\": 0, \"threads\": %d, "
+              "\"us_per_particle\": %.6g, \"err_p50\": 0, \"err_p99\": 0, \"err_max\": 0, \"bytes_per_particle\": %.6g, "
+              "\"checksum\": %.3g}\n",
+              dist.c_str(), n, th, 1e6 * t / double(idx.size()), double(5 * sizeof(double) + sizeof(std::size_t)),
+              sink);
+        }
+        for (double theta : tlist) {
+          sph::GravityParams<double> prm;
+          prm.theta = theta;
+          prm.quadrupole = !monopole;
+          double best = 1e300, best_build = 0, best_walk = 0;
+          sph::GravityField<double> field;
+          sph::GravityWalkCounts counts;
+          std::size_t bytes = 0;
+          for (int r = 0; r < repeat; ++r) {
+            sph::TreeGravity<Kernel> tg(prm);
+            const auto t0 = clock_type::now();
+            tg.build(src);
+            const double tb = seconds_since(t0);
+            const auto t1 = clock_type::now();
+            field = tg.compute({}, &counts);
+            const double tw = seconds_since(t1);
+            if (tb + tw < best) {
+              best = tb + tw;
+              best_build = tb;
+              best_walk = tw;
+            }
+            bytes = tg.bytes();
+          }
+          std::vector<double> err(idx.size());
+          for (std::size_t k = 0; k < idx.size(); ++k)
+            err[k] = (field.a.col(Eigen::Index(idx[k])) - exact[k]).norm() / exact[k].norm();
+          std::sort(err.begin(), err.end());
+          const auto q = [&](double f) { return err[std::min(err.size() - 1, std::size_t(f * double(err.size())))]; };
+          std::printf(
+              "{\"code\": \"ours\", \"dist\": \"%s\", \"n\": %zu, \"theta\": %g, \"threads\": %d, \"quadrupole\": %s, "
+              "\"us_per_particle\": %.6g, \"build_us_per_particle\": %.6g, \"walk_us_per_particle\": %.6g, "
+              "\"err_p50\": %.4g, \"err_p99\": %.4g, \"err_max\": %.4g, \"bytes_per_particle\": %.6g, "
+              "\"interactions_per_particle\": %.6g}\n",
+              dist.c_str(), n, theta, th, monopole ? "false" : "true", 1e6 * best / double(n),
+              1e6 * best_build / double(n), 1e6 * best_walk / double(n), q(0.5), q(0.99), err.back(),
+              double(bytes) / double(n), double(counts.multipole + counts.direct) / double(n));
+          std::fflush(stdout);
+        }
+      }
+    }
+  }
+  return 0;
+}

@@ -1,0 +1,118 @@
+// needs: io cli
+// The Evrard collapse (Evrard 1988, MNRAS 235, 911): a cold gas sphere M = R = G = 1 of
+// density rho = 1/(2 pi r), u = 0.05, gamma = 5/3, at rest, collapsing under its own gravity
+// (gravity/: kernel softening with the gas's h and its softening-gradient term). Particles on a
+// cubic lattice stretched radially (ics/spheres.hpp). Writes at each output
+// DIR/profile_NNNN.csv, the radial profiles of rho, v_r, p and the entropy p/rho^gamma
+// (mass-weighted means in 40 logarithmic shells from r = 0.01 to 2; t = 0.8 is the
+// literature's comparison time), and restart files; examples/plot_evrard.py draws them.
+//
+//   evrard_collapse --n 10000 --t-end 3 --snapshots 15 --out output/evrard
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <numbers>
+
+#include "common/gravity_run.hpp"
+#include "sph/ics/spheres.hpp"
+
+namespace {
+
+using namespace sph;
+using namespace sph::examples;
+using GravityScene = sph::Scene<3, double, CubicSpline, IdealGas, Fields{.gravity = true}>;
+const std::string program = "evrard_collapse";
+
+void write_profile(const Simulation<GravityScene>& sim, const std::filesystem::path& file, double gamma) {
+  constexpr int nb = 40;
+  const double r0 = 0.01, r1 = 2;
+  std::vector<double> m(nb, 0), rho(nb, 0), vr(nb, 0), p(nb, 0), A(nb, 0);
+  const auto& g = sim.particles();
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    const Eigen::Vector3d x = g.x.col(Eigen::Index(i)), v = g.v.col(Eigen::Index(i));
+    const double r = x.norm();
+    if (!(r > r0 && r < r1)) continue;
+    const int b = std::min(nb - 1, int(nb * std::log(r / r0) / std::log(r1 / r0)));
+    const double w = g.m[i];
+    m[std::size_t(b)] += w;
+    rho[std::size_t(b)] += w * g.rho[i];
+    vr[std::size_t(b)] += w * x.dot(v) / r;
+    p[std::size_t(b)] += w * g.p[i];
+    A[std::size_t(b)] += w * g.p[i] / std::pow(g.rho[i], gamma);
+  }
+  std::ofstream csv(file);
+  csv << "# t = " << sim.state().time << "\nr,rho,v_r,p,entropy,mass\n";
+  for (int b = 0; b < nb; ++b) {
+    const auto k = std::size_t(b);
+    if (!(m[k] > 0)) continue;
+    const double rc = r0 * std::pow(r1 / r0, (b + 0.5) / nb);
+    char line[256];
+    std::snprintf(line, sizeof line, "%.6g,%.8g,%.8g,%.8g,%.8g,%.6g\n", rc, rho[k] / m[k], vr[k] / m[k], p[k] / m[k],
+                  A[k] / m[k], m[k]);
+    csv << line;
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Evrard collapse of a cold self-gravitating gas sphere", program};
+  GravityFlags f;
+  f.t_end = 3;
+  f.snapshots = 15;
+  add_gravity_flags(app, f);
+  int code = 0;
+  if (!parse(app, argc, argv, &code)) return code;
+#ifdef _OPENMP
+  if (f.threads > 0) omp_set_num_threads(f.threads);
+#endif
+  try {
+    if (!f.out.empty())
+      if (const auto why = prepare_output_dir(f.out); !why.empty()) {
+        std::fprintf(stderr, "%s: error: --out: %s\n", program.c_str(), why.c_str());
+        return bad_input;
+      }
+    Parameters<GravityScene> prm;
+    apply_params(prm.gravity, f);
+    Box<3> box;  // open; large enough for the outer layers thrown out after the bounce
+    box.lo.setConstant(-20);
+    box.hi.setConstant(20);
+    std::optional<Simulation<GravityScene>> sim;
+    double E0 = 0;
+    if (!f.restart.empty()) {
+      auto r = read_gravity_restart<GravityScene>(f.restart);
+      E0 = r.E0;
+      sim.emplace(std::move(r.gas), std::move(r.stars), prm, box, r.state);
+      std::printf("%s: restarted from %s at t = %g\n", program.c_str(), f.restart.c_str(), sim->state().time);
+    } else {
+      const auto s = ics::evrard_sphere(std::size_t(f.n));
+      GravityScene::Particles gas(s.size());
+      gas.x = s.x;
+      gas.v.setZero();
+      for (std::size_t i = 0; i < s.size(); ++i) {
+        gas.m[i] = s.m[i];
+        const double r = std::max(s.x.col(Eigen::Index(i)).norm(), 1e-3);
+        gas.h[i] = prm.h.eta * std::cbrt(gas.m[i] * 2 * std::numbers::pi * r);  // rho = 1/(2 pi r)
+        gas.u[i] = 0.05;
+      }
+      sim.emplace(std::move(gas), Collisionless<double>{}, prm, box);
+      E0 = sim->totals().total_energy();
+    }
+    const double gamma = prm.eos.gamma;
+    const auto record = [&](const Simulation<GravityScene>& s, int k) {
+      char name[64];
+      std::snprintf(name, sizeof name, "profile_%04d.csv", k);
+      write_profile(s, std::filesystem::path(f.out) / name, gamma);
+    };
+    return run_gravity<GravityScene>(program, f, *sim, E0, record, [&](const Simulation<GravityScene>& s, JsonLine& j) {
+      const auto c = s.totals();
+      j.add("K", c.kinetic).add("U", c.internal).add("W", c.potential);
+    });
+  } catch (const InstabilityError& e) {
+    std::fprintf(stderr, "%s: unstable: %s\n", program.c_str(), e.what());
+    return 3;
+  } catch (const Error& e) {
+    std::fprintf(stderr, "%s: error: %s\n", program.c_str(), e.what());
+    return bad_input;
+  }
+}
