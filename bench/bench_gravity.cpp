@@ -171,7 +171,8 @@ int main(int argc, char** argv) {
           const double t = seconds_since(t0);
           std::printf(
               "{\"code\": \"direct\", \"dist\": \"%s\", \"n\": %zu, \"theta\": 0, \"threads\": %d, "
-              "\"us_per_particle\": %.6g, \"err_p50\": 0, \"err_p99\": 0, \"err_max\": 0, \"bytes_per_particle\": %.6g, "
+              "\"us_per_particle\": %.6g, \"err_p50\": 0, \"err_p99\": 0, \"err_max\": 0, \"bytes_per_particle\": "
+              "%.6g, "
               "\"checksum\": %.3g}\n",
               dist.c_str(), n, th, 1e6 * t / double(idx.size()), double(5 * sizeof(double) + sizeof(std::size_t)),
               sink);

@@ -69,7 +69,8 @@ std::size_t index_of(const Sim& sim, long long id) {
 TEST_CASE("a scene without gravity stores nothing of it", "[gravity][engine]") {
   STATIC_REQUIRE(std::is_same_v<decltype(sph::Parameters<Plain>{}.gravity), sph::Absent>);
   STATIC_REQUIRE(std::is_same_v<decltype(Plain::Particles{}.phi), sph::Absent>);
-  STATIC_REQUIRE(Gravitating::Particles::bytes_per_particle() == Plain::Particles::bytes_per_particle() + sizeof(double));
+  STATIC_REQUIRE(Gravitating::Particles::bytes_per_particle() ==
+                 Plain::Particles::bytes_per_particle() + sizeof(double));
   STATIC_REQUIRE(sizeof(sph::Parameters<Plain>) < sizeof(sph::Parameters<Gravitating>));
 }
 

@@ -150,6 +150,36 @@ TEST_CASE("tree force error falls as a power of theta, faster with quadrupoles",
   CHECK(eq[2] < 0.5 * em[2]);  // at theta 0.5, the quadrupole more than halves the error
 }
 
+TEST_CASE("the relative opening criterion meets the same targets and its error falls with alpha", "[gravity][tree]") {
+  // GADGET-2's criterion accepts a node when its monopole's share of the force, G M l^2 / d^4,
+  // is below alpha |a_old|; with |a_old| the exact |a| (as after a first evaluation), the
+  // error is then bounded relative to each particle's own acceleration, and falls with alpha.
+  const auto run = [](const char* name, const sph::GravitySources<double>& src) {
+    const auto exact = sph::direct_gravity<Kernel>(src, 1.0);
+    std::vector<double> a_old(src.size());
+    for (std::size_t i = 0; i < src.size(); ++i) a_old[i] = exact.a.col(Eigen::Index(i)).norm();
+    double previous = 0;
+    for (double alpha : {0.01, 0.0025, 0.0005}) {
+      sph::GravityParams<double> prm;
+      prm.criterion = sph::OpeningCriterion::relative;
+      prm.alpha = alpha;
+      sph::TreeGravity<Kernel> tg(prm);
+      tg.build(src);
+      const auto e = force_errors(tg.compute(a_old), exact);
+      INFO(name << ", alpha = " << alpha << ": p50 = " << e.p50 << ", p99 = " << e.p99 << ", max = " << e.max);
+      if (alpha == 0.0025) {
+        CHECK(e.p99 <= 2e-3);
+        CHECK(e.max <= 2e-2);
+      }
+      if (previous > 0) CHECK(e.p99 < 0.5 * previous);
+      previous = e.p99;
+    }
+  };
+  run("Plummer", plummer());
+  run("uniform sphere", uniform());
+  run("two clustered spheres", clustered());
+}
+
 TEST_CASE("uniform sphere potential energy matches direct summation and -3/5 G M^2 / R", "[gravity][tree]") {
   // N independent uniform points in a sphere: W = -(G m^2) sum_{i<j} phi_ij is a U-statistic.
   // Newtonian part: E[1/r_ij] = 6/(5R) gives E[W] = -(3/5) G M^2 (1 - 1/N) / R. Its variance
@@ -174,11 +204,12 @@ TEST_CASE("uniform sphere potential energy matches direct summation and -3/5 G M
     const double r = (k + 0.5) * 2 * h / 20000;
     r2W += 4 * std::numbers::pi * r * r * r * r * Kernel::W(r, h) * (2 * h / 20000);
   }
-  const double expected =
-      -0.6 * M * M * (1 - 1.0 / double(n)) / R + 0.5 * m * m * double(n) * double(n - 1) * (2 * std::numbers::pi / 3) * r2W / V;
+  const double expected = -0.6 * M * M * (1 - 1.0 / double(n)) / R +
+                          0.5 * m * m * double(n) * double(n - 1) * (2 * std::numbers::pi / 3) * r2W / V;
   const double sigma = (5.0 / 6.0) * std::sqrt(12.0 / (175.0 * double(n)));
   INFO("W tree = " << Wt << ", W direct = " << Wd << ", expected " << expected << " (-3/5 = -0.6), sampling sigma "
-                   << sigma << " relative; (W_direct - expected)/|expected| = " << (Wd - expected) / std::abs(expected));
+                   << sigma
+                   << " relative; (W_direct - expected)/|expected| = " << (Wd - expected) / std::abs(expected));
   CHECK(std::abs(Wt - Wd) <= 5e-4 * std::abs(Wd));
   CHECK(std::abs(Wd - expected) <= 3 * sigma * std::abs(expected));
 }

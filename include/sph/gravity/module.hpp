@@ -139,10 +139,10 @@ class GravityModule {
     if (t.dt < dt_min || !(t.dt > S(0))) {
       const bool star = t.particle >= gas.size();
       const std::size_t k = star ? t.particle - gas.size() : t.particle;
-      throw InstabilityError(message("step ", step, " (t = ", time, "): time step dt = ", t.dt,
-                                     " is below the floor dt_min = ", dt_min, " (set by the gravitational condition of ",
-                                     star ? "collisionless particle " : "gas particle ", k, ", id ",
-                                     star ? stars.id[k] : gas.id[k]));
+      throw InstabilityError(
+          message("step ", step, " (t = ", time, "): time step dt = ", t.dt, " is below the floor dt_min = ", dt_min,
+                  " (set by the gravitational condition of ", star ? "collisionless particle " : "gas particle ", k,
+                  ", id ", star ? stars.id[k] : gas.id[k]));
     }
     const S global = S(reduction.min(double(t.dt)));
     if (global < t.dt) t = {global, t.particle, TimestepCriterion::elsewhere};
@@ -160,27 +160,25 @@ class GravityModule {
     const S* m = gas.m.data();
     const S* h = gas.h.data();
     const auto make = [] { return 0; };
-    finder.for_spans(ParticleSet{}, Kernel::support, Query::gather, make,
-                     [&](int&, const NeighbourSpan<3, S>& s) {
-                       const std::size_t i = s.i;
-                       S sum = 0;
-                       for (std::size_t k = 0; k < s.count; ++k) sum += m[s.j[k]] * Law::dphi_dh(std::sqrt(s.r2[k]), h[i]);
-                       zeta_[i] = -h[i] / (S(3) * gas.rho[i]) * sum / gas.omega[i];  // zeta_i / Omega_i
-                     });
+    finder.for_spans(ParticleSet{}, Kernel::support, Query::gather, make, [&](int&, const NeighbourSpan<3, S>& s) {
+      const std::size_t i = s.i;
+      S sum = 0;
+      for (std::size_t k = 0; k < s.count; ++k) sum += m[s.j[k]] * Law::dphi_dh(std::sqrt(s.r2[k]), h[i]);
+      zeta_[i] = -h[i] / (S(3) * gas.rho[i]) * sum / gas.omega[i];  // zeta_i / Omega_i
+    });
     const S* zo = zeta_.data();
-    finder.for_spans(ParticleSet{}, Kernel::support, Query::symmetric, make,
-                     [&](int&, const NeighbourSpan<3, S>& s) {
-                       const std::size_t i = s.i;
-                       S a[3] = {0, 0, 0};
-                       for (std::size_t k = 0; k < s.count; ++k) {
-                         if (!(s.r2[k] > S(0))) continue;
-                         const std::size_t j = s.j[k];
-                         const S r = std::sqrt(s.r2[k]);
-                         const S c = -S(0.5) * G * m[j] * (zo[i] * Kernel::dWdr(r, h[i]) + zo[j] * Kernel::dWdr(r, h[j])) / r;
-                         for (int d = 0; d < 3; ++d) a[d] += c * s.rij[d][k];
-                       }
-                       for (int d = 0; d < 3; ++d) gas.a(d, Eigen::Index(i)) += a[d];
-                     });
+    finder.for_spans(ParticleSet{}, Kernel::support, Query::symmetric, make, [&](int&, const NeighbourSpan<3, S>& s) {
+      const std::size_t i = s.i;
+      S a[3] = {0, 0, 0};
+      for (std::size_t k = 0; k < s.count; ++k) {
+        if (!(s.r2[k] > S(0))) continue;
+        const std::size_t j = s.j[k];
+        const S r = std::sqrt(s.r2[k]);
+        const S c = -S(0.5) * G * m[j] * (zo[i] * Kernel::dWdr(r, h[i]) + zo[j] * Kernel::dWdr(r, h[j])) / r;
+        for (int d = 0; d < 3; ++d) a[d] += c * s.rij[d][k];
+      }
+      for (int d = 0; d < 3; ++d) gas.a(d, Eigen::Index(i)) += a[d];
+    });
   }
 
   TreeGravity<Kernel> tree_;

@@ -31,13 +31,13 @@ inline const char* name_of(OpeningCriterion c) { return c == OpeningCriterion::g
 
 template <class S = double>
 struct GravityParams {
-  S G = S(1);                                            ///< gravitational constant
+  S G = S(1);  ///< gravitational constant
   OpeningCriterion criterion = OpeningCriterion::geometric;
-  S theta = S(0.5);                                      ///< geometric opening angle
-  S alpha = S(0.0025);                                   ///< relative criterion's tolerance
-  bool quadrupole = true;                                ///< false: monopoles only
-  std::size_t bucket_size = 16;                          ///< largest leaf of the gravity tree
-  std::size_t group_size = 32;                           ///< largest query group of the walk
+  S theta = S(0.5);              ///< geometric opening angle
+  S alpha = S(0.0025);           ///< relative criterion's tolerance
+  bool quadrupole = true;        ///< false: monopoles only
+  std::size_t bucket_size = 16;  ///< largest leaf of the gravity tree
+  std::size_t group_size = 32;   ///< largest query group of the walk
   /// Time step: dt <= eta sqrt(epsilon_i / |a_i|), epsilon_i the particle's softening (the
   /// Plummer-equivalent epsilon of a collisionless particle, h of a gas particle).
   S eta = S(0.2);

@@ -88,10 +88,9 @@ struct SoftenedShape<WendlandC4Shape<3, S>> {
   static void eval(S q, S& phi, S& f) {
     if (q < S(2)) {
       const S q2 = q * q;
-      const S hi_phi =
-          ((((S(105) / S(32768) * q - S(11) / S(256)) * q + S(1925) / S(8192)) * q - S(165) / S(256)) * q +
-           S(825) / S(1024)) *
-          q2;
+      const S hi_phi = ((((S(105) / S(32768) * q - S(11) / S(256)) * q + S(1925) / S(8192)) * q - S(165) / S(256)) * q +
+                        S(825) / S(1024)) *
+                       q2;
       phi = ((hi_phi - S(231) / S(256)) * q2 + S(165) / S(128)) * q2 - S(55) / S(32);
       const S hi_f = ((((S(525) / S(16384) * q - S(99) / S(256)) * q + S(1925) / S(1024)) * q - S(1155) / S(256)) * q +
                       S(2475) / S(512)) *

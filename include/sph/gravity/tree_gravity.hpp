@@ -78,8 +78,8 @@ class TreeGravity {
     Box<3, S> box;
     for (int d = 0; d < 3; ++d) {
       const S lo = src_.x.row(d).minCoeff(), hi = src_.x.row(d).maxCoeff();
-      const S pad = std::max(S(1e-6) * (hi - lo), S(1e-6) * std::max(std::abs(lo), std::abs(hi))) +
-                    std::numeric_limits<S>::min();
+      const S pad =
+          std::max(S(1e-6) * (hi - lo), S(1e-6) * std::max(std::abs(lo), std::abs(hi))) + std::numeric_limits<S>::min();
       box.lo[d] = lo - pad;
       box.hi[d] = hi + pad;
     }
@@ -157,34 +157,52 @@ class TreeGravity {
         };
         const auto leaf = [&](const TreeNode<3>& nd, const Vec<3, S>&) {
           const std::uint32_t j0 = nd.first, j1 = nd.first + nd.count;
+          const S *x0 = xs[0], *x1 = xs[1], *x2 = xs[2];
           for (std::uint32_t k = 0; k < gn; ++k) {
             const std::uint32_t i = g0 + k;
-            const S xi = xs[0][i], yi = xs[1][i], zi = xs[2][i], hii = hinv[k];
+            const S xi = x0[i], yi = x1[i], zi = x2[i];
+            // Newtonian for every pair (vectorised; i itself contributes nothing) ...
             S ax = 0, ay = 0, az = 0, ph = 0;
-            const S hi = h[i];
+#pragma omp simd reduction(+ : ax, ay, az, ph)
             for (std::uint32_t j = j0; j < j1; ++j) {
-              if (j == i) continue;
-              const S dx = xi - xs[0][j], dy = yi - xs[1][j], dz = zi - xs[2][j];
-              const S r2 = dx * dx + dy * dy + dz * dz;
-              const S r = std::sqrt(r2);
-              const S hm = support * std::max(hi, h[j]);
-              S f, p;
-              if (r2 >= hm * hm) {  // both laws Newtonian: phi_ij = -1/r
-                const S ri = S(1) / r;
-                p = -m[j] * ri;
-                f = m[j] * ri * ri * ri;
-              } else {
-                S pi, fi, pj, fj;
-                Law::pair(r2, r, hii, pi, fi);
-                Law::pair(r2, r, S(1) / h[j], pj, fj);
-                const S w = S(0.5) * m[j];
-                f = w * (fi + fj);
-                p = w * (pi + pj);
-              }
+              const S dx = xi - x0[j], dy = yi - x1[j], dz = zi - x2[j];
+              const S d2 = dx * dx + dy * dy + dz * dz;
+              const bool pair = j != i && d2 > S(0);  // a coincident particle: softened part only
+              const S ri = S(1) / std::sqrt(pair ? d2 : S(1)), mj = pair ? m[j] : S(0);
+              const S f = mj * ri * ri * ri;
               ax -= f * dx;
               ay -= f * dy;
               az -= f * dz;
-              ph += p;
+              ph -= mj * ri;
+            }
+            // ... then, where the leaf comes within the softening support of i, the pairs
+            // closer than support max(h_i, h_j) exchange the Newtonian law for the softened one.
+            S gap2 = 0;
+            const S xq[3] = {xi, yi, zi};
+            for (int d = 0; d < 3; ++d) {
+              const S e = std::max({S(nd.lo[d]) - xq[d], xq[d] - S(nd.hi[d]), S(0)});
+              gap2 += e * e;
+            }
+            const S hreach = support * std::max(h[i], S(nd.hmax));
+            if (gap2 < hreach * hreach) {
+              for (std::uint32_t j = j0; j < j1; ++j) {
+                if (j == i) continue;
+                const S dx = xi - x0[j], dy = yi - x1[j], dz = zi - x2[j];
+                const S r2 = dx * dx + dy * dy + dz * dz;
+                const S hm = support * std::max(h[i], h[j]);
+                if (!(r2 < hm * hm)) continue;
+                const S r = std::sqrt(r2);
+                S pi, fi, pj, fj;
+                Law::pair(r2, r, hinv[k], pi, fi);
+                Law::pair(r2, r, S(1) / h[j], pj, fj);
+                const S w = S(0.5) * m[j];
+                const S ri = r > S(0) ? S(1) / r : S(0);
+                const S df = w * (fi + fj) - m[j] * ri * ri * ri;  // softened minus Newtonian
+                ax -= df * dx;
+                ay -= df * dy;
+                az -= df * dz;
+                ph += w * (pi + pj) + m[j] * ri;
+              }
             }
             acc[3 * k] += ax;
             acc[3 * k + 1] += ay;
