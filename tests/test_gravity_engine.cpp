@@ -87,6 +87,56 @@ TEST_CASE("a periodic box with gravity is refused", "[gravity][engine]") {
   }
 }
 
+TEST_CASE("collisionless particles without a softening are refused, naming the particle", "[gravity][engine]") {
+  sph::Collisionless<double> stars;
+  stars.resize(3);
+  for (std::size_t i = 0; i < 3; ++i) {
+    stars.x(0, Eigen::Index(i)) = 0.1 * double(i);
+    stars.m[i] = 1.0 / 3;
+    stars.eps[i] = 0.01;
+  }
+  stars.eps[2] = 0;  // and GravityParams::epsilon is 0 too
+  try {
+    sph::Simulation<Gravitating> sim(Gravitating::Particles{}, stars, {}, open_box(2));
+    FAIL("a particle without softening was accepted");
+  } catch (const sph::InputError& e) {
+    const std::string what = e.what();
+    INFO(what);
+    CHECK(what.find("collisionless particle 2") != std::string::npos);
+    CHECK(what.find("softening") != std::string::npos);
+  }
+}
+
+TEST_CASE("the gravitational time step is eta sqrt(eps / |a|) at its smallest", "[gravity][engine]") {
+  // Collisionless particles only (no gas, so no CFL step): the first step is the smallest
+  // eta sqrt(eps_i / |a_i|) over the particles, with a_i computed here by direct summation.
+  const auto s = sph::ics::plummer_sphere(500, 3);
+  sph::Collisionless<double> stars;
+  stars.resize(s.size());
+  stars.x = s.x;
+  stars.v = s.v;
+  stars.m = s.m;
+  for (std::size_t i = 0; i < s.size(); ++i) stars.eps[i] = i % 2 ? 0.01 : 0.03;  // two softenings
+  sph::Parameters<Gravitating> prm;
+  prm.gravity.eta = 0.15;
+  prm.gravity.theta = 0.1;  // near direct summation
+  sph::Simulation<Gravitating> sim(Gravitating::Particles{}, stars, prm, open_box(2));
+  sph::GravitySources<double> src;
+  src.resize(s.size());
+  src.x = s.x;
+  src.m = s.m;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    src.h[i] = sph::SoftenedGravity<Gravitating::Kernel>::plummer_equivalent_h(stars.eps[i]);
+    src.origin[i] = i;
+  }
+  const auto g = sph::direct_gravity<Gravitating::Kernel>(src, 1.0);
+  double dt = 1e300;
+  for (std::size_t i = 0; i < s.size(); ++i)
+    dt = std::min(dt, 0.15 * std::sqrt(stars.eps[i] / g.a.col(Eigen::Index(i)).norm()));
+  INFO("engine dt_next = " << sim.state().dt_next << ", expected " << dt);
+  CHECK(sim.state().dt_next == Approx(dt).epsilon(1e-4));
+}
+
 TEST_CASE("gravity on adaptive-h gas is minus the gradient of its potential energy", "[gravity][engine]") {
   // A cold (isothermal, c0 = 1e-7: pressure forces ~1e-14 of gravity) clump of 400 particles;
   // the potential W(x) = (G/2) sum_ab m_a m_b phi_ab with h(x) from the density. a_k must equal
