@@ -75,7 +75,9 @@ Simulation<Scene> restart_from(const std::filesystem::path& file, const Paramete
   detail::check_restart_meta(file, meta, want, expect);
   const auto box = box_of<Scene::dim, typename Scene::Scalar>(meta);
   if (meta_out) *meta_out = meta;
-  return Simulation<Scene>(std::move(particles), prm, box, state);
+  if constexpr (Scene::fields.gravity)  // with the collisionless particles of PartType1
+    return Simulation<Scene>(std::move(particles), read_collisionless<typename Scene::Scalar>(file), prm, box, state);
+  else return Simulation<Scene>(std::move(particles), prm, box, state);
 }
 
 }  // namespace sph::io

@@ -92,7 +92,9 @@ template <class Scene>
 void write_snapshot(const std::filesystem::path& file, const Simulation<Scene>& sim, const SnapshotInfo& info = {}) {
   RunState state = sim.state();
   if (info.outputs_written) state.outputs_written = *info.outputs_written;
-  write_snapshot(file, sim.particles(), snapshot_meta(sim, info), &state);
+  if constexpr (Scene::fields.gravity)  // and the collisionless particles, as PartType1
+    write_snapshot(file, sim.particles(), snapshot_meta(sim, info), &state, &sim.collisionless());
+  else write_snapshot(file, sim.particles(), snapshot_meta(sim, info), &state);
 }
 
 }  // namespace sph::io

@@ -58,6 +58,17 @@ inline constexpr std::array<FieldLayout, 19> field_layouts{{
     {"phi", "Potentials", "", {0, 2, -2, 0, 0}, "Gravitational potentials per unit mass (self term included)"},
 }};
 
+/// The datasets of PartType1 (gravity/collisionless.hpp's fields).
+inline constexpr std::array<FieldLayout, 7> collisionless_layouts{{
+    {"x", "Coordinates", "", {0, 1, 0, 0, 0}, "Positions of the particles"},
+    {"v", "Velocities", "", {0, 1, -1, 0, 0}, "Velocities of the particles"},
+    {"a", "Accelerations", "", {0, 1, -2, 0, 0}, "Gravitational accelerations"},
+    {"m", "Masses", "", {1, 0, 0, 0, 0}, "Masses of the particles"},
+    {"eps", "Softenings", "", {0, 1, 0, 0, 0}, "Plummer-equivalent softening lengths (0: the run's default)"},
+    {"phi", "Potentials", "", {0, 2, -2, 0, 0}, "Gravitational potentials per unit mass"},
+    {"id", "ParticleIDs", "", {0, 0, 0, 0, 0}, "Unique identifiers of the particles"},
+}};
+
 /// The layout of a store field; a field without one is a programming error (a field added to
 /// Particles needs its line above), reported loudly rather than left out of the files.
 inline const FieldLayout& layout_of(std::string_view field) {
@@ -86,6 +97,8 @@ std::string field_list() {
 
 // ---- group and attribute names shared by the writer and the reader ----------------------------
 inline constexpr const char* gas_group = "PartType0";
+/// Collisionless particles (self-gravity, gravity/collisionless.hpp), as SWIFT's dark matter.
+inline constexpr const char* collisionless_group = "PartType1";
 inline constexpr const char* engine_group = "SPH";                         ///< the engine's own group
 inline constexpr const char* restart_group = "SPH/Restart";                ///< integrator state, if written
 inline constexpr const char* restart_fields_group = "SPH/Restart/Fields";  ///< links to every store field

@@ -30,6 +30,7 @@
 
 #include "sph/core/errors.hpp"
 #include "sph/core/particles.hpp"
+#include "sph/gravity/collisionless.hpp"
 #include "sph/integrate/state.hpp"
 #include "sph/io/hdf5_data.hpp"
 #include "sph/io/restart.hpp"
@@ -307,6 +308,44 @@ P read_snapshot(const std::filesystem::path& file, SnapshotMeta* meta_out = null
   }
   p.validate(message("'", name, "'"));
   return p;
+}
+
+/// The collisionless particles (group PartType1, self-gravity) of a snapshot `file`: none when
+/// the file has no such group. InputError naming the file and the dataset for a missing
+/// dataset, a count that disagrees with Header/NumPart_ThisFile[1], or values that are not
+/// finite (masses must be positive).
+template <class S>
+Collisionless<S> read_collisionless(const std::filesystem::path& file) {
+  const std::string name = file.string();
+  if (!std::filesystem::is_regular_file(file)) throw InputError(message("'", name, "': no such file"));
+  h5::QuietErrors quiet;
+  if (H5Fis_hdf5(file.c_str()) <= 0) h5::fail(name, "", "not an HDF5 file");
+  const h5::Node root{h5::file_handle(H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), name,
+                                      "cannot open the HDF5 file (truncated or corrupt?)"),
+                      name, ""};
+  Collisionless<S> c;
+  if (!h5::has_link(root, collisionless_group)) return c;
+  const h5::Node header = h5::open_group(root, "Header");
+  const std::vector<long long> counts = h5::read_numeric_attribute<long long>(header, "NumPart_ThisFile");
+  if (counts.size() < 2 || counts[1] < 0)
+    h5::fail(name, "Header/NumPart_ThisFile", "must hold a non-negative count of type 1 (collisionless) particles");
+  const auto n = static_cast<std::size_t>(counts[1]);
+  const h5::Node g = h5::open_group(root, collisionless_group);
+  c.resize(n);
+  for (const FieldLayout& l : collisionless_layouts) {
+    const std::string ds_name(l.dataset);
+    if (!h5::has_link(g, ds_name)) h5::fail(name, g.child(ds_name), "missing dataset");
+    const h5::Node ds = h5::open_dataset(g, ds_name);
+    if (l.field == "x") detail::read_vectors<3, S>(ds, c.x, n);
+    if (l.field == "v") detail::read_vectors<3, S>(ds, c.v, n);
+    if (l.field == "a") detail::read_vectors<3, S>(ds, c.a, n);
+    if (l.field == "m") detail::read_scalars(ds, c.m, n);
+    if (l.field == "eps") detail::read_scalars(ds, c.eps, n);
+    if (l.field == "phi") detail::read_scalars(ds, c.phi, n);
+    if (l.field == "id") detail::read_scalars(ds, c.id, n);
+  }
+  c.validate(message("'", name, "'"), S(1));  // softenings: a default is the run's to give
+  return c;
 }
 
 }  // namespace sph::io

@@ -30,6 +30,7 @@
 #include "sph/core/errors.hpp"
 #include "sph/core/fields.hpp"
 #include "sph/core/particles.hpp"
+#include "sph/gravity/collisionless.hpp"
 #include "sph/integrate/state.hpp"
 #include "sph/io/atomic_file.hpp"
 #include "sph/io/hdf5_data.hpp"
@@ -101,7 +102,7 @@ inline void check_meta(const std::filesystem::path& file, const SnapshotMeta& me
 }
 
 template <int D>
-void write_metadata(const h5::Node& root, const SnapshotMeta& meta, std::uint64_t n) {
+void write_metadata(const h5::Node& root, const SnapshotMeta& meta, std::uint64_t n, std::uint64_t n1 = 0) {
   std::vector<double> box_size(3);
   for (int d = 0; d < 3; ++d) box_size[d] = meta.box_hi[d] - meta.box_lo[d];
   bool all_periodic = true;
@@ -120,6 +121,9 @@ void write_metadata(const h5::Node& root, const SnapshotMeta& meta, std::uint64_
     this_file[0] = static_cast<long long>(n);
     total[0] = static_cast<unsigned>(n & 0xffffffffu);
     high[0] = static_cast<unsigned>(n >> 32);
+    this_file[1] = static_cast<long long>(n1);  // collisionless particles (self-gravity)
+    total[1] = static_cast<unsigned>(n1 & 0xffffffffu);
+    high[1] = static_cast<unsigned>(n1 >> 32);
     h5::write_attribute(g, "NumPart_ThisFile", this_file);
     h5::write_attribute(g, "NumPart_Total", total);
     h5::write_attribute(g, "NumPart_Total_HighWord", high);
@@ -166,9 +170,10 @@ void write_metadata(const h5::Node& root, const SnapshotMeta& meta, std::uint64_
 /// group /SPH/Restart that lets a run continue from this file exactly (restart.hpp reads it).
 /// InputError naming the path when the directory is missing or unwritable, the disk is full,
 /// or the metadata is unusable; the previous file of that name is then left as it was.
+/// With `collisionless` (a scene with self-gravity), also the group PartType1 of its particles.
 template <int D, class S, Fields F>
 void write_snapshot(const std::filesystem::path& file, const Particles<D, S, F>& p, const SnapshotMeta& meta,
-                    const RunState* restart = nullptr) {
+                    const RunState* restart = nullptr, const Collisionless<S>* collisionless = nullptr) {
   using P = Particles<D, S, F>;
   const std::size_t n = p.size();
   detail::check_meta(file, meta, D);
@@ -197,7 +202,7 @@ void write_snapshot(const std::filesystem::path& file, const Particles<D, S, F>&
                                   "cannot create the HDF5 file"),
                   name, ""};
 
-    detail::write_metadata<D>(root, meta, n);
+    detail::write_metadata<D>(root, meta, n, collisionless ? collisionless->size() : 0);
     {
       h5::Node g = h5::create_group(root, engine_group);
       h5::write_string_attribute(g, "Engine", engine_name);
@@ -241,6 +246,26 @@ void write_snapshot(const std::filesystem::path& file, const Particles<D, S, F>&
         h5::close(ds);
         progress(gas.child(ds_name));
       });
+    }
+
+    if (collisionless) {  // self-gravity's collisionless particles (3-D scenes only)
+      const Collisionless<S>& c = *collisionless;
+      const std::size_t n1 = c.size();
+      h5::Node grp = h5::create_group(root, collisionless_group);
+      const h5::Storage storage{.checksum = true, .compress = meta.compress, .level = meta.compression_level};
+      for (const FieldLayout& l : collisionless_layouts) {
+        h5::Node ds;
+        if (l.field == "x") ds = h5::create_dataset(grp, std::string(l.dataset), c.x.data(), {n1, 3}, storage);
+        if (l.field == "v") ds = h5::create_dataset(grp, std::string(l.dataset), c.v.data(), {n1, 3}, storage);
+        if (l.field == "a") ds = h5::create_dataset(grp, std::string(l.dataset), c.a.data(), {n1, 3}, storage);
+        if (l.field == "m") ds = h5::create_dataset(grp, std::string(l.dataset), c.m.data(), {n1}, storage);
+        if (l.field == "eps") ds = h5::create_dataset(grp, std::string(l.dataset), c.eps.data(), {n1}, storage);
+        if (l.field == "phi") ds = h5::create_dataset(grp, std::string(l.dataset), c.phi.data(), {n1}, storage);
+        if (l.field == "id") ds = h5::create_dataset(grp, std::string(l.dataset), c.id.data(), {n1}, storage);
+        detail::write_dataset_attributes(ds, l, meta.units);
+        h5::close(ds);
+      }
+      progress(collisionless_group);
     }
 
     if (restart) {
