@@ -5,7 +5,7 @@
 // cubic lattice stretched radially (ics/spheres.hpp). Writes at each output
 // DIR/profile_NNNN.csv, the radial profiles of rho, v_r, p and the entropy p/rho^gamma
 // (mass-weighted means in 40 logarithmic shells from r = 0.01 to 2; t = 0.8 is the
-// literature's comparison time), and restart files; examples/plot_evrard.py draws them.
+// literature's comparison time), and the snapshots.
 //
 //   evrard_collapse --n 10000 --t-end 3 --snapshots 15 --out output/evrard
 #include <cmath>
@@ -80,9 +80,9 @@ int main(int argc, char** argv) {
     std::optional<Simulation<GravityScene>> sim;
     double E0 = 0;
     if (!f.restart.empty()) {
-      auto r = read_gravity_restart<GravityScene>(f.restart);
-      E0 = r.E0;
-      sim.emplace(std::move(r.gas), std::move(r.stars), prm, box, r.state);
+      auto [restarted, e0] = restart_gravity<GravityScene>(program, f.restart, prm);
+      E0 = e0;
+      sim.emplace(std::move(restarted));
       std::printf("%s: restarted from %s at t = %g\n", program.c_str(), f.restart.c_str(), sim->state().time);
     } else {
       const auto s = ics::evrard_sphere(std::size_t(f.n));

@@ -4,11 +4,11 @@
 // octree with a Plummer-equivalent softening epsilon (gravity/). The velocities of the sample
 // are scaled so that 2K = |W| (W of the softened law by direct summation for n <= 20000, else
 // by the tree at theta 0.3). Writes DIR/lagrangian.csv (t, r_10, r_50, r_90, 2K/|W|, E) at
-// each output and restart files; the JSON line adds the largest relative change of the 10, 50,
+// each output and the snapshots; the JSON line adds the largest relative change of the 10, 50,
 // 90 % Lagrangian radii and of the virial ratio from 1 over the outputs.
 //
 //   plummer_sphere --n 10000 --t-end 10 --snapshots 20 --out output/plummer
-//   plummer_sphere --restart output/plummer/restart_0010.bin --t-end 10 --out output/plummer
+//   plummer_sphere --restart output/plummer/snapshot_0010.hdf5 --t-end 10 --out output/plummer
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -81,9 +81,9 @@ int main(int argc, char** argv) {
     std::optional<Simulation<GravityScene>> sim;
     double E0 = 0;
     if (!f.restart.empty()) {
-      auto r = read_gravity_restart<GravityScene>(f.restart);
-      E0 = r.E0;
-      sim.emplace(std::move(r.gas), std::move(r.stars), prm, box, r.state);
+      auto [restarted, e0] = restart_gravity<GravityScene>(program, f.restart, prm);
+      E0 = e0;
+      sim.emplace(std::move(restarted));
       std::printf("%s: restarted from %s at t = %g\n", program.c_str(), f.restart.c_str(), sim->state().time);
     } else {
       const auto s = ics::plummer_sphere(std::size_t(f.n), f.seed);

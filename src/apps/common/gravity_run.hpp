@@ -2,10 +2,10 @@
 // What the self-gravity example programs (plummer_sphere, evrard_collapse) share:
 //   - the flags --n --t-end --theta --criterion --out --snapshots --threads --restart;
 //   - the run: K outputs evenly spaced up to t-end (steps shortened to land on them), at each a
-//     program-specific record (profiles, Lagrangian radii) and a restart file
-//     DIR/restart_NNNN.bin holding the whole state (every gas field, the collisionless
-//     particles, the RunState, E0) in full precision, from which --restart continues the run
-//     bit-identically (the HDF5 snapshots do not hold collisionless particles yet);
+//     program-specific record (profiles, Lagrangian radii) and a snapshot
+//     DIR/snapshot_NNNN.hdf5 (gas as PartType0, collisionless particles as PartType1, the
+//     restart group, E0 as Parameters/Run:E0), from which --restart continues the run
+//     bit-identically;
 //   - the JSON line at the end: n, t, steps, wall_s, E0, E_error = (E - E0)/|E0|, and extras.
 #include <CLI/CLI.hpp>
 
@@ -15,18 +15,19 @@
 
 #include <chrono>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <functional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "cli.hpp"
 #include "hydro_run.hpp"
 #include "sph/core/errors.hpp"
 #include "sph/gravity/collisionless.hpp"
+#include "sph/io/simulation_restart.hpp"
+#include "sph/io/simulation_snapshot.hpp"
 #include "sph/simulation.hpp"
 
 namespace sph::examples {
@@ -55,7 +56,7 @@ inline void add_gravity_flags(CLI::App& app, GravityFlags& f) {
   app.add_option("--out", f.out, "output directory");
   app.add_option("--snapshots", f.snapshots, "number of outputs up to t-end")->check(CLI::Range(0, 100000));
   app.add_option("--threads", f.threads, "OpenMP threads (0: the default)")->check(CLI::Range(0, 4096));
-  app.add_option("--restart", f.restart, "continue from DIR/restart_NNNN.bin")->check(CLI::ExistingFile);
+  app.add_option("--restart", f.restart, "continue from DIR/snapshot_NNNN.hdf5")->check(CLI::ExistingFile);
   app.add_option("--seed", f.seed, "random seed of the initial conditions");
 }
 
@@ -65,109 +66,37 @@ inline void apply_params(GravityParams<double>& g, const GravityFlags& f) {
   g.alpha = f.alpha;
 }
 
-namespace detail {
-constexpr char restart_magic[8] = {'S', 'P', 'H', 'G', 'R', 'V', '0', '1'};
+/// The snapshot name of output k: DIR/snapshot_NNNN.hdf5.
+inline std::filesystem::path snapshot_path(const std::string& dir, int k) {
+  char name[64];
+  std::snprintf(name, sizeof name, "snapshot_%04d.hdf5", k);
+  return std::filesystem::path(dir) / name;
+}
 
-template <class T>
-void put(std::ostream& o, const T& v) {
-  o.write(reinterpret_cast<const char*>(&v), sizeof v);
-}
-template <class T>
-void get(std::istream& i, T& v, const std::string& file) {
-  if (!i.read(reinterpret_cast<char*>(&v), sizeof v)) throw InputError(message(file, ": truncated restart file"));
-}
-template <class T>
-void put_field(std::ostream& o, const std::vector<T>& v) {
-  put(o, std::uint64_t(v.size()));
-  o.write(reinterpret_cast<const char*>(v.data()), std::streamsize(v.size() * sizeof(T)));
-}
-template <class S, int D>
-void put_field(std::ostream& o, const VecArray<D, S>& v) {
-  put(o, std::uint64_t(v.cols()));
-  o.write(reinterpret_cast<const char*>(v.data()), std::streamsize(std::size_t(v.size()) * sizeof(S)));
-}
-template <class T>
-void get_field(std::istream& i, std::vector<T>& v, const std::string& file, std::string_view name) {
-  std::uint64_t n = 0;
-  get(i, n, file);
-  if (n != v.size()) throw InputError(message(file, ": field '", name, "' has ", n, " entries, expected ", v.size()));
-  if (!i.read(reinterpret_cast<char*>(v.data()), std::streamsize(n * sizeof(T))))
-    throw InputError(message(file, ": truncated in field '", name, "'"));
-}
-template <class S, int D>
-void get_field(std::istream& i, VecArray<D, S>& v, const std::string& file, std::string_view name) {
-  std::uint64_t n = 0;
-  get(i, n, file);
-  if (n != std::uint64_t(v.cols()))
-    throw InputError(message(file, ": field '", name, "' has ", n, " entries, expected ", v.cols()));
-  if (!i.read(reinterpret_cast<char*>(v.data()), std::streamsize(std::size_t(v.size()) * sizeof(S))))
-    throw InputError(message(file, ": truncated in field '", name, "'"));
-}
-}  // namespace detail
-
-/// Write the whole state of a gravity run (see the header) to `file`.
+/// Write output k: PartType0 (gas), PartType1 (collisionless), the restart group, and E0 as
+/// the parameter Run:E0 (so that a restart reports the energy change from the very start).
 template <class Scene>
-void write_gravity_restart(const std::string& file, const Simulation<Scene>& sim, double E0) {
-  std::ofstream o(file, std::ios::binary);
-  if (!o) throw InputError(message("cannot write '", file, "'"));
-  o.write(detail::restart_magic, sizeof detail::restart_magic);
-  detail::put(o, std::uint32_t(sizeof(typename Scene::Scalar)));
-  RunState st = sim.state();
-  RunState::for_each_member(st, [&](std::string_view, auto& v) { detail::put(o, v); });
-  detail::put(o, E0);
-  const auto& p = sim.particles();
-  detail::put(o, std::uint64_t(p.size()));
-  p.for_each_field([&](std::string_view, const auto& f) { detail::put_field(o, f); });
-  const auto& s = sim.collisionless();
-  detail::put(o, std::uint64_t(s.size()));
-  detail::put_field(o, s.x);
-  detail::put_field(o, s.v);
-  detail::put_field(o, s.a);
-  detail::put_field(o, s.m);
-  detail::put_field(o, s.eps);
-  detail::put_field(o, s.phi);
-  detail::put_field(o, s.id);
-  if (!o) throw InputError(message("writing '", file, "' failed"));
+void write_gravity_snapshot(const std::string& program, const std::string& dir, int k, const Simulation<Scene>& sim,
+                            double E0) {
+  char e0[64];
+  std::snprintf(e0, sizeof e0, "%.17g", E0);
+  io::SnapshotInfo info;
+  info.scene = program;
+  info.params = {{"Run:E0", e0}};
+  info.outputs_written = k + 1;
+  io::write_snapshot(snapshot_path(dir, k), sim, info);
 }
 
+/// The Simulation of a snapshot written by write_gravity_snapshot, and its E0.
 template <class Scene>
-struct GravityRestart {
-  typename Scene::Particles gas;
-  Collisionless<typename Scene::Scalar> stars;
-  RunState state;
-  double E0 = 0;
-};
-
-/// Read what write_gravity_restart wrote; an InputError names the file and what is wrong.
-template <class Scene>
-GravityRestart<Scene> read_gravity_restart(const std::string& file) {
-  std::ifstream i(file, std::ios::binary);
-  if (!i) throw InputError(message("cannot read '", file, "'"));
-  char magic[8];
-  if (!i.read(magic, 8) || std::memcmp(magic, detail::restart_magic, 8) != 0)
-    throw InputError(message(file, ": not a restart file of the gravity programs"));
-  std::uint32_t ss = 0;
-  detail::get(i, ss, file);
-  if (ss != sizeof(typename Scene::Scalar))
-    throw InputError(message(file, ": written with a ", 8 * ss, "-bit scalar, this program uses ",
-                             8 * sizeof(typename Scene::Scalar)));
-  GravityRestart<Scene> r;
-  RunState::for_each_member(r.state, [&](std::string_view, auto& v) { detail::get(i, v, file); });
-  detail::get(i, r.E0, file);
-  std::uint64_t n = 0;
-  detail::get(i, n, file);
-  r.gas.resize(std::size_t(n));
-  r.gas.for_each_field([&](std::string_view name, auto& f) { detail::get_field(i, f, file, name); });
-  detail::get(i, n, file);
-  r.stars.resize(std::size_t(n));
-  detail::get_field(i, r.stars.x, file, "x");
-  detail::get_field(i, r.stars.v, file, "v");
-  detail::get_field(i, r.stars.a, file, "a");
-  detail::get_field(i, r.stars.m, file, "m");
-  detail::get_field(i, r.stars.eps, file, "eps");
-  detail::get_field(i, r.stars.phi, file, "phi");
-  detail::get_field(i, r.stars.id, file, "id");
-  return r;
+std::pair<Simulation<Scene>, double> restart_gravity(const std::string& program, const std::string& file,
+                                                     const Parameters<Scene>& prm) {
+  io::SnapshotMeta meta;
+  auto sim = io::restart_from<Scene>(file, prm, {.scene = program}, &meta);
+  const auto it = meta.params.find("Run:E0");
+  if (it == meta.params.end())
+    throw InputError(message("cannot restart from '", file, "': Parameters/Run:E0 is missing"));
+  return {std::move(sim), std::stod(it->second)};
 }
 
 /// Run to flags.t_end with flags.snapshots outputs evenly spaced in [0, t_end] (after the start
@@ -180,7 +109,10 @@ int run_gravity(const std::string& program, const GravityFlags& f, Simulation<Sc
   const auto wall0 = std::chrono::steady_clock::now();
   const int K = std::max(f.snapshots, 1);
   const auto n = sim.particles().size() + sim.collisionless().size();
-  if (sim.state().time == 0 && !f.out.empty()) record(sim, 0);
+  if (sim.state().time == 0 && !f.out.empty()) {
+    record(sim, 0);
+    write_gravity_snapshot(program, f.out, 0, sim, E0);
+  }
   for (int k = 1; k <= K; ++k) {
     const double t = f.t_end * k / K;
     if (t <= sim.state().time) continue;
@@ -191,9 +123,7 @@ int run_gravity(const std::string& program, const GravityFlags& f, Simulation<Sc
     std::fflush(stdout);
     if (!f.out.empty() && f.snapshots > 0) {
       record(sim, k);
-      char name[64];
-      std::snprintf(name, sizeof name, "restart_%04d.bin", k);
-      write_gravity_restart((std::filesystem::path(f.out) / name).string(), sim, E0);
+      write_gravity_snapshot(program, f.out, k, sim, E0);
     }
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
