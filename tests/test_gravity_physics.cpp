@@ -197,7 +197,9 @@ TEST_CASE("a collisionless Plummer sphere stays in equilibrium", "[gravity][phys
 }
 
 TEST_CASE("the Evrard collapse conserves total energy to 5e-3 until t = 0.8", "[gravity][physics]") {
-  Sim sim(evrard_gas(1000), sph::Parameters<Scene>{}, open_box(5));
+  sph::Parameters<Scene> prm;
+  prm.physics.energy = sph::EnergyForm::asymmetric;  // as the program evrard_collapse
+  Sim sim(evrard_gas(1000), prm, open_box(5));
   const auto c0 = sim.totals();
   sim.advance_to(0.8);
   const auto c = sim.totals();

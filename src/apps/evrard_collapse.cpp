@@ -74,6 +74,10 @@ int main(int argc, char** argv) {
       }
     Parameters<GravityScene> prm;
     apply_params(prm.gravity, f);
+    // du_i from P_i alone (Springel & Hernquist 2002, the grad-h form's own energy equation):
+    // the symmetric form's 1/2 (P_i + P_j) lets the hot core drive the cold, expanding outer
+    // shell's u through zero after the bounce (physics/options.hpp).
+    prm.physics.energy = EnergyForm::asymmetric;
     Box<3> box;  // open; large enough for the outer layers thrown out after the bounce
     box.lo.setConstant(-20);
     box.hi.setConstant(20);
