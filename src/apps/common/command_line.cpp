@@ -29,6 +29,16 @@ CommandLine::Option& CommandLine::Option::range(double lo, double hi) {
   return *this;
 }
 
+CommandLine::Option& CommandLine::Option::positive() {
+  opt_->check(CLI::PositiveNumber);
+  return *this;
+}
+
+CommandLine::Option& CommandLine::Option::existing_file() {
+  opt_->check(CLI::ExistingFile);
+  return *this;
+}
+
 CommandLine::Option& CommandLine::Option::delimiter(char c) {
   opt_->delimiter(c);
   return *this;

@@ -41,6 +41,10 @@ class CommandLine {
     Option& choices(std::initializer_list<long long> allowed);
     /// Every value (each element of a list) must lie in [lo, hi].
     Option& range(double lo, double hi);
+    /// The value must be a number > 0.
+    Option& positive();
+    /// The value must name an existing file.
+    Option& existing_file();
     /// A list flag: the values are given separated by c ("--n 1e4,1e5").
     Option& delimiter(char c);
     /// --help shows the value the variable holds when the flag is declared.
