@@ -88,15 +88,6 @@ struct RunFlags {
   int threads = 0;
 };
 
-Physics physics_of(const params::RunConfig& c) {
-  Physics ph{.energy = EnergyForm::asymmetric};
-  ph.viscosity = c.viscosity != "off";
-  if (c.viscosity == "balsara") ph.viscosity_switch = ViscositySwitch::balsara;
-  else if (c.viscosity == "morris-monaghan") ph.viscosity_switch = ViscositySwitch::morris_monaghan;
-  else if (c.viscosity == "cullen-dehnen") ph.viscosity_switch = ViscositySwitch::cullen_dehnen;
-  return ph;
-}
-
 io::Units internal_units(const params::RunConfig& c) {
   return io::Units{.mass = c.unit_mass,
                    .length = c.unit_length,
@@ -108,7 +99,9 @@ io::Units internal_units(const params::RunConfig& c) {
 template <class Scene>
 Parameters<Scene> parameters_of(const params::RunConfig& c) {
   Parameters<Scene> prm;
-  prm.physics = physics_of(c);
+  HydroFlags names;  // the programs' mapping of viscosity names to the switch (hydro_run.hpp)
+  names.viscosity = c.viscosity;
+  prm.physics = physics_of(names, Physics{.energy = EnergyForm::asymmetric});
   prm.eos.gamma = c.adiabatic_index;
   prm.h.eta = c.eta;
   prm.time.courant = c.cfl;
@@ -306,12 +299,12 @@ int cmd_run(int argc, char** argv) {
     std::vector<std::string> warnings;
     params::RunConfig c = params::read_run_config(f.params, &warnings);
     for (const auto& w : warnings) std::fprintf(stderr, "%s\n", w.c_str());
+    if (!f.restart.empty() && !fs::is_regular_file(f.restart))
+      return flag_error(program, {"--restart", message("'", f.restart, "' is not a readable file")});
     if (c.dimension == 0)
       c.dimension = f.restart.empty() ? read_header(c.file_name).dimension : read_header(f.restart).dimension;
     if (c.dimension < 1 || c.dimension > 3)
       throw InputError(message("'", c.file_name, "': Header/Dimension = ", c.dimension, " (must be 1, 2 or 3)"));
-    if (!f.restart.empty() && !fs::is_regular_file(f.restart))
-      return flag_error(program, {"--restart", message("'", f.restart, "' is not a readable file")});
     switch (c.dimension) {
       case 1: return run_dim<1>(c, f);
       case 2: return run_dim<2>(c, f);
@@ -347,11 +340,7 @@ void write_ic(const fs::path& file, const typename programs::ProgramScene<D, Cub
   meta.kernel = CubicSpline<D, double>::name;
   meta.kernel_gamma = CubicSpline<D, double>::support;
   meta.gamma = gamma;
-  for (int d = 0; d < D; ++d) {
-    meta.box_lo[std::size_t(d)] = box.lo[d];
-    meta.box_hi[std::size_t(d)] = box.hi[d];
-    meta.periodic[std::size_t(d)] = box.periodic[d];
-  }
+  io::set_box(meta, box);
   io::write_snapshot(file, p, meta);
 }
 

@@ -43,15 +43,23 @@ std::string closest(const std::string& name, const std::vector<std::string>& kno
 
 std::string key_of(const std::string& section, const std::string& key) { return section + ":" + key; }
 
+// YAML's yes/no spellings (true/false, yes/no, on/off, 1/0, any case); false if text is none.
+bool read_boolean(const std::string& text, bool* value) {
+  std::string t = text;
+  std::transform(t.begin(), t.end(), t.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  if (t == "true" || t == "yes" || t == "on" || t == "1") *value = true;
+  else if (t == "false" || t == "no" || t == "off" || t == "0") *value = false;
+  else return false;
+  return true;
+}
+
 // A scalar of the kind asked for, or the reason it is not one.
 bool check_kind(const std::string& text, ValueKind kind, std::string* why) {
   switch (kind) {
     case ValueKind::text: return true;
     case ValueKind::boolean: {
-      std::string t = text;
-      std::transform(t.begin(), t.end(), t.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-      if (t == "true" || t == "false" || t == "yes" || t == "no" || t == "on" || t == "off" || t == "1" || t == "0")
-        return true;
+      bool value;
+      if (read_boolean(text, &value)) return true;
       *why = "expected yes/no (true/false, 1/0)";
       return false;
     }
@@ -201,9 +209,9 @@ long long ParameterFile::integer(const std::string& section, const std::string& 
 
 bool ParameterFile::boolean(const std::string& section, const std::string& key) const {
   (void)spec(section, key);
-  std::string t = value(section, key).text;
-  std::transform(t.begin(), t.end(), t.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-  return t == "true" || t == "yes" || t == "on" || t == "1";
+  bool v = false;
+  read_boolean(value(section, key).text, &v);  // checked when the file was read
+  return v;
 }
 
 std::string ParameterFile::text(const std::string& section, const std::string& key) const {

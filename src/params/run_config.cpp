@@ -52,7 +52,6 @@ Schema make_schema() {
   key("InitialConditions", "periodic", K::boolean, true, nullptr, "whether the box is periodic on every axis");
   key("InitialConditions", "smoothing_length_scaling", K::number, false, "1", "factor on the file's smoothing lengths");
   s.swift_ignored = {
-      {"InternalUnitSystem", {}},
       {"TimeIntegration", {"max_dt_RMS_factor", "dt_RMS_use_gas_only"}},
       {"Snapshots",
        {"output_list_on", "output_list", "int_time_label_on", "scale_factor_first", "select_output_on", "select_output",
@@ -79,7 +78,6 @@ Schema make_schema() {
         "task_level_output_frequency"}},
       {"EoS", {"isothermal_internal_energy", "planetary_use_Til", "planetary_use_HM80"}},
   };
-  s.swift_ignored["MetaData"] = {};
   s.refused = {{"Gravity", "self-gravity is not available in `sph run` yet (remove the section for a hydro-only run)"},
                {"Cosmology", "comoving integration is not supported"}};
   return s;
