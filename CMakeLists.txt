@@ -25,6 +25,9 @@ include(CMakePackageConfigHelpers)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenMP COMPONENTS CXX)
+# Highway: the portable SIMD of the neighbour filter (tree/candidate_filter.hpp), compiled for the
+# instruction set the compiler flags select.
+find_package(hwy 1.0 REQUIRED)
 
 # ---- sph::sph : the header-only library ------------------------------------------------------
 add_library(sph INTERFACE)
@@ -33,7 +36,7 @@ target_compile_features(sph INTERFACE cxx_std_20)
 target_include_directories(sph INTERFACE
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(sph INTERFACE Eigen3::Eigen)
+target_link_libraries(sph INTERFACE Eigen3::Eigen hwy::hwy)
 # No errno from math functions: std::sqrt and friends then compile to one instruction, which is
 # what lets the loops over a particle's neighbours vectorise (nothing here reads errno).
 target_compile_options(sph INTERFACE $<$<COMPILE_LANG_AND_ID:CXX,GNU,Clang>:-fno-math-errno>)

@@ -46,6 +46,7 @@
 #include <omp.h>
 #endif
 
+#include "build_info.hpp"
 #include "common/command_line.hpp"
 #include "problems/sedov.hpp"
 #include "problems/shock_tube.hpp"
@@ -273,6 +274,7 @@ int main(int argc, char** argv) {
   cl.add("--sedov-n", sedov_n, "lattice sizes n (n^3 particles) for --sedov").delimiter(',');
   cl.add("--plot-script", plot_script, "path of plot_accuracy_vs_speed.py (default: next to this source)");
   if (auto exit_code = cl.parse(argc, argv)) return *exit_code;
+  std::printf("%s\n", bench::build_line().c_str());
   if (repeats < 1) {
     std::fprintf(stderr, "accuracy_vs_speed: error: --repeats: must be >= 1, got %d\n", repeats);
     return 2;

@@ -28,6 +28,7 @@
 #include <omp.h>
 #endif
 
+#include "build_info.hpp"
 #include "common/command_line.hpp"
 #include "sph/gravity/direct.hpp"
 #include "sph/gravity/tree_gravity.hpp"
@@ -79,6 +80,7 @@ int main(int argc, char** argv) {
   cl.add("--direct-max", direct_max, "largest N for which direct summation is timed");
   cl.flag("--monopole", monopole, "monopoles only (no quadrupoles)");
   if (auto exit_code = cl.parse(argc, argv)) return *exit_code;
+  std::printf("%s\n", bench::build_line().c_str());
   for (const auto& w : parse_words(dists))
     if (w != "plummer" && w != "uniform-sphere") {
       std::fprintf(stderr, "bench_gravity: error: --dist: unknown distribution '%s'\n", w.c_str());

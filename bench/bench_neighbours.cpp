@@ -36,6 +36,7 @@
 #include <omp.h>
 #endif
 
+#include "build_info.hpp"
 #include "common/command_line.hpp"
 #include "sph/core/particles.hpp"
 #include "sph/tree/curve_order.hpp"
@@ -281,10 +282,10 @@ void print_json(const Row& r) {
       "{\"code\": \"%s\", \"dist\": \"%s\", \"n\": %zu, \"threads\": %d, \"build_s\": %.6g, \"query_s\": %.6g, "
       "\"cpu_s\": %.6g, \"pairs\": %zu, \"neighbours_mean\": %.4g, \"pairs_per_s\": %.6g, "
       "\"pairs_per_s_per_core\": %.6g, \"pairs_per_cpu_s\": %.6g, \"ns_per_pair_per_core\": %.4g, "
-      "\"bytes_per_particle\": %.4g, \"bytes_total_per_particle\": %.4g%s}\n",
+      "\"bytes_per_particle\": %.4g, \"bytes_total_per_particle\": %.4g, %s%s}\n",
       r.code.c_str(), r.dist.c_str(), r.n, r.threads, r.build_s, r.query_s, r.cpu_s, r.pairs,
       double(r.pairs) / double(r.n), r.pairs_per_s(), r.pairs_per_s() / r.threads, r.pairs_per_cpu_s(),
-      1e9 * r.query_s * r.threads / double(r.pairs), r.bytes_per_particle, r.bytes_total_per_particle, r.extra.c_str());
+      1e9 * r.query_s * r.threads / double(r.pairs), r.bytes_per_particle, r.bytes_total_per_particle, bench::build_json_members().c_str(), r.extra.c_str());
 }
 
 // One code under test: how to run its query once, and the best time seen.
@@ -526,6 +527,7 @@ int main(int argc, char** argv) {
   cl.add("--leaf", leaf, "nanoflann leaf size");
   cl.add("--seed", seed, "random seed");
   if (auto exit_code = cl.parse(argc, argv)) return *exit_code;
+  std::printf("%s\n", bench::build_line().c_str());
 
   std::vector<Row> all;
   for (const std::string& dist : dists)

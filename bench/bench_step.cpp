@@ -47,6 +47,7 @@
 #include <omp.h>
 #endif
 
+#include "build_info.hpp"
 #include "common/command_line.hpp"
 #include "sph/core/errors.hpp"
 #include "sph/ics/lattice.hpp"
@@ -181,10 +182,11 @@ int measure(const Config& c) {
       "\"ns_per_neighbour\": %.6g, \"step_s_median\": %.6g, \"step_s_min\": %.6g, \"step_s_max\": %.6g, "
       "\"setup_s\": %.6g, \"keep_last_good\": %d, \"bytes_per_particle\": %.6g, \"store_bytes_per_particle\": %zu, "
       "\"finder_bytes_per_particle\": %.6g, \"kernel\": \"%s\", \"physics\": \"adiabatic, grad-h, Monaghan viscosity + "
-      "Cullen-Dehnen switch\"}\n",
+      "Cullen-Dehnen switch\", %s}\n",
       N, c.n, threads_used, c.steps, c.neighbours, mean, prm.h.eta, us, 1e3 * us / mean, median, sorted.front(),
       sorted.back(), setup_s, c.keep_last_good ? 1 : 0, bytes, Store::bytes_per_particle(),
-      double(sim->finder().bytes_total()) / double(N), sph::CubicSpline<3, double>::name);
+      double(sim->finder().bytes_total()) / double(N), sph::CubicSpline<3, double>::name,
+      bench::build_json_members().c_str());
   std::fflush(stdout);
   std::fprintf(stderr, "%10zu %8d %12.1f %12.3f %14.1f %14.0f %10.3f\n", N, threads_used, mean, us, 1e3 * us / mean,
                bytes, median);
@@ -212,6 +214,7 @@ int main(int argc, char** argv) {
       .show_default();
   cl.add("--seed", seed, "random seed of the jitter and velocities").show_default();
   if (auto exit_code = cl.parse(argc, argv)) return *exit_code;
+  std::printf("%s\n", bench::build_line().c_str());
 
   std::fprintf(stderr, "%10s %8s %12s %12s %14s %14s %10s\n", "N", "threads", "neighbours", "us/part/step",
                "ns/neighbour", "bytes/part", "step [s]");

@@ -11,7 +11,7 @@ mode=${1:-run}
 shift || true
 
 # Debian packages the build, the tests and the examples need.
-packages=(cmake ninja-build g++ libeigen3-dev libhdf5-dev catch2 libcli11-dev libnanoflann-dev libyaml-cpp-dev
+packages=(cmake ninja-build g++ libeigen3-dev libhdf5-dev catch2 libcli11-dev libnanoflann-dev libyaml-cpp-dev libhwy-dev
           python3 python3-venv python3-h5py python3-numpy python3-matplotlib clang-format)
 
 missing=()

@@ -60,6 +60,16 @@ struct GroupScratch {
   }
   ChunkList<D, S> list() {
     const std::size_t m = chunk.size();
+    // Whole vectors of boxes for the cull: padding boxes lie beyond every reach.
+    for (std::size_t k = m; k % chunk_size != 0; ++k) {
+      for (int d = 0; d < D; ++d) {
+        lo[d].push_back(std::numeric_limits<S>::max());
+        hi[d].push_back(std::numeric_limits<S>::lowest());
+        shift[d].push_back(S(0));
+      }
+      reach.push_back(S(0));
+      chunk.push_back(0);
+    }
     if (kept.size() < m + 16) kept.resize(2 * m + 16);
     if (j.size() < chunk_size * m + 16) {
       j.resize(2 * chunk_size * m + 16);
