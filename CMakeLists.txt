@@ -83,19 +83,37 @@ set(SPH_PCH_HEADERS <Eigen/Core> <algorithm> <array> <chrono> <cmath> <cstdint> 
 if(SPH_PCH)
   file(WRITE ${PROJECT_BINARY_DIR}/sph_pch.cpp "// the translation unit that builds the precompiled header\n")
   add_library(sph_pch STATIC ${PROJECT_BINARY_DIR}/sph_pch.cpp)
-  target_link_libraries(sph_pch PRIVATE sph::sph sph_warnings)
+  target_link_libraries(sph_pch PRIVATE sph::sph sph_simd sph_warnings)
   target_precompile_headers(sph_pch PRIVATE ${SPH_PCH_HEADERS})
 endif()
 function(sph_use_pch target)
   if(SPH_PCH)
     target_precompile_headers(${target} REUSE_FROM sph_pch)
+    target_link_libraries(${target} PRIVATE sph_simd)  # the header was built with its definitions
   endif()
 endfunction()
+
+# ---- sph_simd : run-time choice of the neighbour filter's instruction set ---------------------
+# The project's own targets link it: the filter (tree/candidate_filter-inl.hpp) is compiled once
+# per instruction set of the architecture and the best one the CPU has runs, so the portable
+# release build is fast on AVX2 and AVX-512 machines alike. Every translation unit of a program
+# must agree on SPH_SIMD_DISPATCH, which is why it travels with this target (PUBLIC).
+option(SPH_SIMD_DISPATCH "The project's own programs choose the neighbour filter's SIMD at run time" ON)
+add_library(sph_simd INTERFACE)
+if(SPH_TOP_LEVEL AND SPH_SIMD_DISPATCH)
+  add_library(sph_simd_targets STATIC src/simd/candidate_filter_targets.cpp)
+  target_include_directories(sph_simd_targets PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  target_compile_definitions(sph_simd_targets PUBLIC SPH_SIMD_DISPATCH)
+  # r^2 without fused multiply-adds: the same bits on every instruction set.
+  target_compile_options(sph_simd_targets PRIVATE -ffp-contract=off)
+  target_link_libraries(sph_simd_targets PUBLIC sph::sph PRIVATE sph_warnings)
+  target_link_libraries(sph_simd INTERFACE sph_simd_targets)
+endif()
 
 # sph_program(name source...) : a program of this project (examples, benches, src tools).
 function(sph_program name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE sph::sph sph_warnings)
+  target_link_libraries(${name} PRIVATE sph::sph sph_simd sph_warnings)
   sph_use_pch(${name})
 endfunction()
 

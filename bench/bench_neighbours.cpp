@@ -285,7 +285,8 @@ void print_json(const Row& r) {
       "\"bytes_per_particle\": %.4g, \"bytes_total_per_particle\": %.4g, %s%s}\n",
       r.code.c_str(), r.dist.c_str(), r.n, r.threads, r.build_s, r.query_s, r.cpu_s, r.pairs,
       double(r.pairs) / double(r.n), r.pairs_per_s(), r.pairs_per_s() / r.threads, r.pairs_per_cpu_s(),
-      1e9 * r.query_s * r.threads / double(r.pairs), r.bytes_per_particle, r.bytes_total_per_particle, bench::build_json_members().c_str(), r.extra.c_str());
+      1e9 * r.query_s * r.threads / double(r.pairs), r.bytes_per_particle, r.bytes_total_per_particle,
+      bench::build_json_members().c_str(), r.extra.c_str());
 }
 
 // One code under test: how to run its query once, and the best time seen.
@@ -516,6 +517,9 @@ int main(int argc, char** argv) {
   std::size_t bucket = sph::Octree<3>::default_bucket_size, group = sph::Octree<3>::default_group_size, leaf = 10;
   std::uint64_t seed = 1;
   cl.add("--n", ns, "particle counts").delimiter(',');
+  std::string simd;
+  cl.add("--simd", simd,
+         "instruction set of the neighbour filter (AVX2, SSE4, EMU128, ...; default: the best this CPU runs)");
   cl.add("--dist", dists, "uniform and/or plummer").delimiter(',').choices({"uniform", "plummer"});
   cl.add("--threads", threads, "OpenMP thread counts").delimiter(',');
   cl.add("--neighbours", neighbours, "mean number of neighbours within 2h");
@@ -527,6 +531,7 @@ int main(int argc, char** argv) {
   cl.add("--leaf", leaf, "nanoflann leaf size");
   cl.add("--seed", seed, "random seed");
   if (auto exit_code = cl.parse(argc, argv)) return *exit_code;
+  if (!bench::choose_simd(simd, "bench_neighbours")) return 2;
   std::printf("%s\n", bench::build_line().c_str());
 
   std::vector<Row> all;

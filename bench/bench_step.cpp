@@ -204,6 +204,9 @@ int main(int argc, char** argv) {
   int steps = 5;
   std::uint64_t seed = 1;
   cl.add("--n", ns, "particle counts (each rounded to a cube, side round(n^(1/3)))").delimiter(',').range(8.0, 1e9);
+  std::string simd;
+  cl.add("--simd", simd,
+         "instruction set of the neighbour filter (AVX2, SSE4, EMU128, ...; default: the best this CPU runs)");
   cl.add("--threads", threads, "OpenMP thread counts").delimiter(',').range(1, 1024);
   cl.add("--steps", steps, "timed steps per measurement (the median is reported)").range(1, 100000).show_default();
   cl.add("--neighbours", neighbours, "mean neighbours within 2h on the lattice").delimiter(',').range(8.0, 2000.0);
@@ -214,6 +217,7 @@ int main(int argc, char** argv) {
       .show_default();
   cl.add("--seed", seed, "random seed of the jitter and velocities").show_default();
   if (auto exit_code = cl.parse(argc, argv)) return *exit_code;
+  if (!bench::choose_simd(simd, "bench_step")) return 2;
   std::printf("%s\n", bench::build_line().c_str());
 
   std::fprintf(stderr, "%10s %8s %12s %12s %14s %14s %10s\n", "N", "threads", "neighbours", "us/part/step",

@@ -93,7 +93,7 @@ endforeach()
 
 foreach(exe IN LISTS _executables)
   add_executable(${exe} ${_sources_${exe}})
-  target_link_libraries(${exe} PRIVATE sph_catch_main sph::sph sph_problems sph_engine sph_params sph_warnings)
+  target_link_libraries(${exe} PRIVATE sph_catch_main sph::sph sph_simd sph_problems sph_engine sph_params sph_warnings)
   target_compile_definitions(${exe} PRIVATE
     SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SPH_BINARY_DIR="${PROJECT_BINARY_DIR}")
   target_compile_options(${exe} PRIVATE ${SPH_TEST_OPT_FLAGS})
