@@ -7,6 +7,10 @@
 //   -> next CFL step -> guards.
 // A restart (constructor with a RunState) takes every field as saved and continues bit-identically
 // to an uninterrupted run, provided the store is handed back in the order it was saved.
+// With TimestepParams::stepping = bins, each particle takes its own power-of-two step on the
+// integer time line of integrate/time_bins.hpp: a step of step_towards is then one block step,
+// in which only the active particles get density, h and forces, the others are drifted and
+// predicted for them; every particle is synchronised at the target time (an output, t_end).
 // A scene with Fields::gravity adds self-gravity (gravity/module.hpp): collisionless particles
 // beside the gas, gravitational forces after the hydrodynamic ones, the gravitational time step;
 // every such addition below is marked "gravity".
@@ -24,6 +28,7 @@
 #include "sph/integrate/guards.hpp"
 #include "sph/integrate/leapfrog.hpp"
 #include "sph/integrate/state.hpp"
+#include "sph/integrate/time_bins.hpp"
 #include "sph/integrate/timestep.hpp"
 #include "sph/parameters.hpp"
 #include "sph/physics/continuity.hpp"
@@ -79,8 +84,11 @@ class Simulation {
     return c;
   }
 
-  /// One KDK step of the CFL size; returns the dt taken.
-  S step() { return step_with(S(state_.dt_next), false, 0.0); }
+  /// One KDK step of the CFL size; returns the dt taken. With time bins: one block step (of a
+  /// synchronisation interval as long as the largest step a particle allows).
+  S step() {
+    return time_bins() ? bin_step(std::numeric_limits<double>::infinity()) : step_with(S(state_.dt_next), false, 0.0);
+  }
 
   /// Step until time t exactly: the last step is shortened to land on t (and a step that would
   /// Step until time t exactly: the last step is shortened to land on t (and a step that would
@@ -110,6 +118,34 @@ class Simulation {
   /// v_sig,i of the last force evaluation (Courant condition).
   const std::vector<S>& signal_velocity() const { return vsig_; }
 
+  // ---- individual time steps (TimestepParams::stepping = bins; integrate/time_bins.hpp) ----
+  bool time_bins() const { return prm_.time.stepping == TimeStepping::bins; }
+  /// Whether every particle is at the current time (always, with global steps). Between
+  /// synchronisation points the store holds predicted v, u for the inactive particles.
+  bool synchronised() const { return !bins_.in_interval; }
+  const TimeBins<D, S>& bins() const { return bins_; }
+  /// What a restart needs besides the store and the RunState: with time bins and synchronised,
+  /// the step each particle allows next (in store order); nullptr with global steps. InputError
+  /// between synchronisation points (a restart file must be written where all are synchronised).
+  const std::vector<double>* restart_time_steps() const {
+    if (!time_bins()) return nullptr;
+    if (!synchronised())
+      throw InputError(message("Simulation at t = ", state_.time,
+                               ": the time bins are between synchronisation points (until t = ", bins_.line.t_end,
+                               "), so no restart file can be written now"));
+    return bins_.allowed.empty() ? nullptr : &bins_.allowed;
+  }
+  /// A restart with time bins: the steps restart_time_steps() gave (InputError unless one
+  /// positive entry per particle). Without it a restart starts every particle from dt_next.
+  void restore_time_steps(std::vector<double> allowed) {
+    if (allowed.size() != p_.size())
+      throw InputError(message("Simulation restart: ", allowed.size(), " time steps for ", p_.size(), " particles"));
+    for (std::size_t i = 0; i < allowed.size(); ++i)
+      if (!(allowed[i] > 0))
+        throw InputError(message("Simulation restart: particle ", i, " has time step ", allowed[i], " (must be > 0)"));
+    bins_.allowed = std::move(allowed);
+  }
+
  private:
   void validate_setup();
   void start();
@@ -118,25 +154,43 @@ class Simulation {
 
   S step_with(S dt, bool landing, double t_land);
 
-  /// Density (+ h), EOS, switches and forces of the current positions and predicted velocities.
-  /// first_of_step: the positions are new (not a correction), so h may be predicted.
-  void evaluate(S dt, bool initial, bool first_of_step = false);
+  /// Time bins: one block step towards t (integrate/time_bins.hpp), starting a synchronisation
+  /// interval ending at t (or earlier: the landing rule of step_towards) when synchronised.
+  S bin_step(double t);
+  void begin_interval(double t);
+  /// The active particles' next steps after their forces: own conditions, growth by 2 at most
+  /// (`growth`: they have a step behind them), the limiter, the wake-up of inactive neighbours
+  /// and, with `open`, the bins and the opening half kicks (without: the interval ends here).
+  void assign_steps(const ParticleSet& active, bool growth, bool open);
+
+  /// Density (+ h), EOS, switches and forces of the current positions and predicted velocities,
+  /// for the particles of `active` (all by default), each with its own step dt_each[i] when
+  /// given (else dt). first_of_step: the positions are new (not a correction), so h may be predicted.
+  void evaluate(S dt, bool initial, bool first_of_step = false, const ParticleSet& active = {},
+                const S* dt_each = nullptr);
 
   /// The rates a kick advances besides v and u under this run's choices.
   KickRates rates() const { return {prm_.physics.rates_alpha(), prm_.physics.density == DensityMethod::continuity}; }
   bool cullen_dehnen() const { return prm_.physics.active_switch() == ViscositySwitch::cullen_dehnen; }
 
-  void density_pass(bool initial, S predict_dt);
+  void density_pass(bool initial, S predict_dt, const ParticleSet& active, const S* dt_each);
 
   /// The engine orders the store along the Morton curve (tree/curve_order.hpp: neighbours near
-  /// in memory, tree nodes contiguous); the finder then only reads positions and h.
+  /// in memory, tree nodes contiguous); the finder then only reads positions and h. What is
+  /// kept per particle beside the store (the time bins, v_sig) follows the permutation.
   void order_and_index() {
-    order_along_curve(p_, box_);
+    const std::vector<Index> perm = order_along_curve(p_, box_);
+    if (bins_.size() == p_.size()) bins_.permute(perm);
+    if (vsig_.size() == p_.size()) {
+      const std::vector<S> old = vsig_;
+      for (std::size_t k = 0; k < perm.size(); ++k) vsig_[k] = old[perm[k]];
+    }
     finder_.build(p_.x, p_.h, box_);
   }
 
-  /// The switches' per-particle coefficients, before the force pass (switches.hpp).
-  void update_switches(S dt, bool initial);
+  /// The switches' per-particle coefficients, before the force pass (switches.hpp), for the
+  /// particles of `active` (each with its own step dt_each[i] when given).
+  void update_switches(S dt, bool initial, const ParticleSet& active, const S* dt_each);
 
   /// Make the stored state consistent after the final kick: h from an evolved density, p and c
   /// from the final rho and u.
@@ -154,6 +208,8 @@ class Simulation {
   HalfStep<P> half_{};
   P backup_{};
   RunState backup_state_{};
+  TimeBins<D, S> bins_{}, backup_bins_{};  // time bins: the per-particle steps and half-step values
+  std::vector<S> step_dt_;                 // time bins: the active particles' steps
   // gravity: the module, and its particles' copy for keep_last_good
   [[no_unique_address]] Optional<F.gravity, GravityModule<Scene>> gravity_{};
   [[no_unique_address]] Optional<F.gravity, Collisionless<S>> backup_stars_{};
@@ -208,6 +264,7 @@ void Simulation<Scene>::start() {
   state_.dt_next = double(ts.dt);
   check_state(p_, state_.step, state_.time);
   check_timestep(p_, ts, prm_.time.dt_min, vsig_, state_.step, state_.time);
+  if (time_bins()) assign_steps(ParticleSet{}, false, false);
 }
 
 template <class Scene>
@@ -241,6 +298,7 @@ template <class Scene>
 typename Simulation<Scene>::S Simulation<Scene>::step_towards(double t) {
   if (!(t > state_.time))
     throw InputError(message("Simulation::step_towards(", t, "): the run is already at t = ", state_.time));
+  if (time_bins()) return bin_step(t);
   const double dt = state_.dt_next, remaining = t - state_.time;
   if (dt >= remaining) return step_with(S(remaining), true, t);
   if (2 * dt > remaining) return step_with(S(0.5 * remaining), false, 0.0);
@@ -255,7 +313,11 @@ void Simulation<Scene>::validate_setup() {
       throw InputError(message("Simulation: box axis ", d, " has lo = ", box_.lo[d], " >= hi = ", box_.hi[d]));
   }
   p_.validate("Simulation: initial particles");
-  if constexpr (F.gravity) gravity_.check_setup(box_, p_, prm_.gravity);  // gravity: gas may be empty
+  if constexpr (F.gravity) {  // gravity: gas may be empty
+    gravity_.check_setup(box_, p_, prm_.gravity);
+    if (time_bins())
+      throw InputError("Simulation: time.stepping = bins is not available with self-gravity yet (use global steps)");
+  }
   else if (p_.empty()) throw InputError("Simulation: no particles");
   for (std::size_t i = 0; i < p_.size(); ++i) {
     const auto c = static_cast<Eigen::Index>(i);
@@ -334,21 +396,173 @@ typename Simulation<Scene>::S Simulation<Scene>::step_with(S dt, bool landing, d
 }
 
 template <class Scene>
-void Simulation<Scene>::evaluate(S dt, bool initial, bool first_of_step) {
-  density_pass(initial, first_of_step ? dt : S(0));
+void Simulation<Scene>::begin_interval(double t) {
+  auto& b = bins_;
+  const std::size_t n = p_.size();
+  if (b.allowed.size() != n) b.allowed.assign(n, state_.dt_next);  // a restart from global steps
+  double top = 0;
+  for (double a : b.allowed) top = std::max(top, a);
+  // the landing rule of step_towards, with the largest step a particle allows
+  const double remaining = t - state_.time;
+  const bool land = top >= remaining;
+  const double length = land ? remaining : 2 * top > remaining ? 0.5 * remaining : top;
+  b.line = {state_.time, length, land ? t : state_.time + length};
+  b.now = 0;
+  reserve_half<P>(b, rates(), n);
+  b.begin.assign(n, 0);
+  b.end.assign(n, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const int bin = bin_for(b.allowed[i], b.line, 0);
+    if (bin < 0)
+      detail::instability(p_, i, state_.step + 1, state_.time,
+                          message("time step ", b.allowed[i], " is below the time line's resolution (",
+                                  b.line.span(0, 1), ")"));
+    b.end[i] = bin_ticks(bin);
+    open_step(p_, b, rates(), i, S(b.step_of(i)));
+  }
+  b.in_interval = true;
+}
+
+template <class Scene>
+typename Simulation<Scene>::S Simulation<Scene>::bin_step(double t) {
+  auto& b = bins_;
+  if (b.in_interval && t < b.line.t_end)
+    throw InputError(message("Simulation::step_towards(", t, "): the time bins are between synchronisation points ",
+                             "until t = ", b.line.t_end, ", so an earlier target cannot be reached exactly"));
+  const std::size_t n = p_.size();
+  const SerialBelow serial(n);
+  if (prm_.keep_last_good) {
+    backup_ = p_;
+    backup_state_ = state_;
+    backup_bins_ = b;
+  }
+  S dt = 0;
+  try {
+    if (!b.in_interval) begin_interval(t);
+    const IntegerTime next = b.next_end();
+    const double t_next = b.line.time_at(next);
+    dt = S(t_next - state_.time);
+    if (!(dt > S(0)) || !std::isfinite(dt))
+      throw InstabilityError(message("step ", state_.step + 1, " (t = ", state_.time, "): block step dt = ", dt,
+                                     " is not positive and finite"));
+    drift_bins(p_, b, dt, box_);
+    b.now = next;
+    predict_bins(p_, b, rates());
+    check_drift(p_, box_, state_.step + 1, state_.time);
+    order_and_index();  // reorders the store and the bins: from here on, indices are the new ones
+    const ParticleSet active = b.active();
+    const std::size_t na = active.size(n);
+    step_dt_.assign(n, S(0));
+    for (std::size_t k = 0; k < na; ++k) step_dt_[active[k]] = S(b.step_of(active[k]));
+    if constexpr (F.alpha && F.velocity_gradients)
+      if (cullen_dehnen()) {
+        divv_prev_.assign(p_.divv.begin(), p_.divv.end());
+        alpha_prev_.assign(p_.alpha.begin(), p_.alpha.end());
+      }
+    evaluate(S(0), false, true, active, step_dt_.data());
+    for (int c = 0;; ++c) {
+      const bool check = c < prm_.time.max_corrections && prm_.time.velocity_tolerance > S(0);
+      bool moved = false;
+      for (std::size_t k = 0; k < na; ++k) {
+        const std::size_t i = active[k];
+        const S m = close_step(p_, b, rates(), i, step_dt_[i]);
+        moved = moved || (check && m > prm_.time.velocity_tolerance * vsig_[i]);
+      }
+      if (!moved) break;
+      ++state_corrections_;
+      evaluate(S(0), false, false, active, step_dt_.data());
+    }
+    release(divv_prev_);
+    release(alpha_prev_);
+    finish();
+    ++state_.step;
+    state_.time = t_next;
+    state_.dt = double(dt);
+    assign_steps(active, true, next < time_line_ticks);
+    check_state(p_, state_.step, state_.time);
+  } catch (const Error&) {
+    if (prm_.keep_last_good) {
+      p_ = backup_;
+      state_ = backup_state_;
+      b = backup_bins_;
+    }
+    throw;
+  }
+  return dt;
+}
+
+template <class Scene>
+void Simulation<Scene>::assign_steps(const ParticleSet& active, bool growth, bool open) {
+  auto& b = bins_;
+  const std::size_t n = p_.size(), na = active.size(n);
+  if (b.allowed.size() != n) b.allowed.assign(n, 0.0);
+  std::vector<double> own(n, 0.0);
+  std::vector<char> is_active(n, 0), limited(n, 0);
+  std::vector<IntegerTime> wake_at(n, std::numeric_limits<IntegerTime>::max());
+  for (std::size_t k = 0; k < na; ++k) {
+    const std::size_t i = active[k];
+    is_active[i] = 1;
+    double dt = double(particle_timestep(p_, vsig_, prm_.time, i).dt);
+    if (growth) dt = std::min(dt, 2 * b.step_of(i));  // one bin up at most
+    own[i] = dt;
+    b.allowed[i] = dt;
+  }
+  const double factor = double(prm_.time.limiter);
+  limit_steps(finder_, Kernel::support, active, is_active, own, factor, prm_.time.wake_up && open, b, limited,
+              wake_at);
+  // the smallest step, for the floor (the first particle of the smallest, whatever the threads)
+  Timestep<S> smallest{std::numeric_limits<S>::infinity(), 0, TimestepCriterion::maximum};
+  for (std::size_t k = 0; k < na; ++k) {
+    const std::size_t i = active[k];
+    const S a = S(b.allowed[i]);
+    if (a >= smallest.dt) continue;
+    Timestep<S> t = particle_timestep(p_, vsig_, prm_.time, i);
+    if (limited[i]) t.criterion = TimestepCriterion::limiter;
+    else if (a < t.dt) t.criterion = TimestepCriterion::growth;
+    t.dt = a;
+    smallest = t;
+    if (std::isnan(a)) break;  // reported as it is
+  }
+  check_timestep(p_, smallest, prm_.time.dt_min, vsig_, state_.step, state_.time);
+  state_.dt_next = double(smallest.dt);
+  if (!open) {
+    b.in_interval = false;
+    return;
+  }
+  for (std::size_t k = 0; k < na; ++k) {
+    const std::size_t i = active[k];
+    const int bin = bin_for(b.allowed[i], b.line, b.now);
+    if (bin < 0)
+      detail::instability(p_, i, state_.step, state_.time,
+                          message("time step ", b.allowed[i], " is below the time line's resolution (",
+                                  b.line.span(0, 1), ")"));
+    b.begin[i] = b.now;
+    b.end[i] = b.now + bin_ticks(bin);
+    open_step(p_, b, rates(), i, S(b.step_of(i)));
+  }
+  for (std::size_t j = 0; j < n; ++j)
+    if (wake_at[j] < b.end[j]) wake(p_, b, rates(), j, wake_at[j], box_);
+  state_.dt_next = b.line.span(b.now, b.next_end());
+}
+
+template <class Scene>
+void Simulation<Scene>::evaluate(S dt, bool initial, bool first_of_step, const ParticleSet& active,
+                                 const S* dt_each) {
+  density_pass(initial, first_of_step ? dt : S(0), active, first_of_step ? dt_each : nullptr);
   finder_.refit_h(p_.h);
   apply_eos(prm_.eos, p_);
-  update_switches(dt, initial);
+  update_switches(dt, initial, active, dt_each);
   ForceScratch<S> scratch;  // per evaluation: its memory is returned after the pass
   if constexpr (F.gravity) gravity_.remember_accelerations(p_, prm_.gravity);
-  compute_forces<Kernel>(p_, finder_, prm_.physics, prm_.force, vsig_, scratch, prm_.terms);
+  compute_forces<Kernel>(p_, finder_, prm_.physics, prm_.force, vsig_, scratch, prm_.terms, active);
+  state_.particle_updates += static_cast<std::int64_t>(active.size(p_.size()));
   if constexpr (F.gravity)  // gravity: added to the hydrodynamic a
     gravity_.add_forces(p_, finder_, prm_.gravity,
                         prm_.physics.adaptive_h && prm_.physics.density == DensityMethod::summation);
 }
 
 template <class Scene>
-void Simulation<Scene>::density_pass(bool initial, S predict_dt) {
+void Simulation<Scene>::density_pass(bool initial, S predict_dt, const ParticleSet& active, const S* dt_each) {
   const bool continuity = prm_.physics.density == DensityMethod::continuity;
   const bool gradients = prm_.physics.needs_velocity_gradients() || continuity;
   auto rates = [this, continuity, gradients](Index i, const auto& cache, S h) {
@@ -366,53 +580,71 @@ void Simulation<Scene>::density_pass(bool initial, S predict_dt) {
   if (prm_.physics.adaptive_h && (!continuity || initial)) {
     // Start h from the continuity equation's prediction over the step, dh/dt = h (div v)/D
     // with div v of the step before (when stored): one Newton iteration fewer than from h.
-    solve_density_h<Kernel>(p_, finder_, prm_.h, rates, [&](Index i) {
+    solve_density_h<Kernel>(
+        p_, finder_, prm_.h, rates,
+        [&](Index i) {
       if constexpr (F.velocity_gradients) {
-        const S f = S(1) + predict_dt * p_.divv[i] / S(D);
+        const S f = S(1) + (dt_each ? dt_each[i] : predict_dt) * p_.divv[i] / S(D);
         return p_.h[i] * std::clamp(f, S(0.8), S(1.25));
       } else {
         return p_.h[i];
       }
-    });
+        },
+        active);
     return;
   }
   if (continuity && !initial) {
-    for (std::size_t i = 0; i < p_.size(); ++i)
+    for (std::size_t k = 0; k < active.size(p_.size()); ++k) {
+      const std::size_t i = active[k];
       if (!(p_.rho[i] > S(0)) || !std::isfinite(p_.rho[i]))
         detail::instability(p_, i, state_.step + 1, state_.time,
                             message("density rho = ", p_.rho[i],
                                     " (predicted by the continuity equation) is not positive"));
+    }
     if (prm_.physics.adaptive_h)
-      for (std::size_t i = 0; i < p_.size(); ++i) p_.h[i] = h_of_rho<D>(p_.m[i], p_.rho[i], prm_.h.eta);
-    gather_pass<Kernel>(p_, finder_, rates);
+      for (std::size_t k = 0; k < active.size(p_.size()); ++k) {
+        const std::size_t i = active[k];
+        p_.h[i] = h_of_rho<D>(p_.m[i], p_.rho[i], prm_.h.eta);
+      }
+    gather_pass<Kernel>(p_, finder_, rates, active);
     return;
   }
   // fixed h, density by summation
-  gather_pass<Kernel>(p_, finder_, [&](Index i, const auto& cache, S h) {
+  gather_pass<Kernel>(
+      p_, finder_,
+      [&](Index i, const auto& cache, S h) {
     S rho = 0;
     for (const auto& e : cache) rho += e.m * Kernel::W(e.r, h);
     p_.rho[i] = rho;
     p_.omega[i] = S(1);
     rates(i, cache, h);
-  });
+      },
+      active);
 }
 
 template <class Scene>
-void Simulation<Scene>::update_switches(S dt, bool initial) {
+void Simulation<Scene>::update_switches(S dt, bool initial, const ParticleSet& active, const S* dt_each) {
+  const std::size_t n = active.size(p_.size());
   if constexpr (F.alpha && F.alpha_rate && F.velocity_gradients) {
     if (prm_.physics.rates_alpha())
-      for (std::size_t i = 0; i < p_.size(); ++i)
+      for (std::size_t k = 0; k < n; ++k) {
+        const std::size_t i = active[k];
         p_.dalpha[i] = morris_monaghan_rate(p_.alpha[i], p_.divv[i], p_.cs[i], p_.h[i], prm_.switches.alpha_min,
                                             prm_.force.viscosity.alpha, prm_.switches.sigma);
+      }
   }
   if constexpr (F.alpha && F.velocity_gradients) {
     if (cullen_dehnen() && !initial)
-      for (std::size_t i = 0; i < p_.size(); ++i)
+      for (std::size_t k = 0; k < n; ++k) {
+        const std::size_t i = active[k];
         p_.alpha[i] = cullen_dehnen_alpha(alpha_prev_[i], p_.divv[i], divv_prev_[i], p_.curlv[i], p_.cs[i], p_.h[i],
-                                          Kernel::support * p_.h[i], dt, prm_.force.viscosity.alpha,
-                                          prm_.switches.sigma);
+                                          Kernel::support * p_.h[i], dt_each ? dt_each[i] : dt,
+                                          prm_.force.viscosity.alpha, prm_.switches.sigma);
+      }
   }
+  (void)n;
   (void)dt;
+  (void)dt_each;
   (void)initial;
 }
 

@@ -107,13 +107,14 @@ int run(const HydroFlags& f, const GreshoFlags& gf) {
     std::printf("restart: from '%s' at t = %g, step %lld\n", f.restart.c_str(), sim->state().time,
                 static_cast<long long>(sim->state().step));
 
-  const long long step0 = sim->state().step;
+  const long long step0 = sim->state().step, updates0 = sim->state().particle_updates;
   const auto run0 = std::chrono::steady_clock::now();
   Progress progress(t_end, sim->state().time);
   const auto files =
       output_names(run::run(*sim, run_options(*sim, f, t_end, info, progress, [](const Simulation<Scene>&) {})));
   const double wall_run = std::chrono::duration<double>(std::chrono::steady_clock::now() - run0).count();
   const long long steps = sim->state().step - step0;
+  const long long updates = sim->state().particle_updates - updates0;
 
   const auto& p = sim->particles();
   std::size_t n_window = 0;
@@ -160,6 +161,7 @@ int run(const HydroFlags& f, const GreshoFlags& gf) {
 
   JsonLine j;
   j.add("program", program).add("n", gf.n).add("N", N).add("t", sim->state().time).add("steps", steps);
+  j.add("particle_updates", updates).add("time_steps", f.time_steps);
   j.add("wall_s", wall).add("L1_vphi", L1).add("L1_vphi_initial", L1_initial);
   j.add("E_total", c.total_energy()).add("E_error", E_error).add("E_error_abs", std::abs(E_error));
   j.add("momentum", mom).add("L_z", Lz);

@@ -99,7 +99,7 @@ int run(const HydroFlags& f, const KhFlags& kf) {
               mode.omega.real(), mode.omega.imag(), mode.k, mode.growth_rate(), mode.phase_speed());
 
   std::vector<double> ts{sim->state().time}, Ms{scenes::kh_mode_amplitude(sim->particles(), setup)};
-  const long long step0 = sim->state().step;
+  const long long step0 = sim->state().step, updates0 = sim->state().particle_updates;
   const auto run0 = std::chrono::steady_clock::now();
   Progress progress(t_end, sim->state().time);
   // One sample of M per step, except that the steps which shorten to land on an output time (or
@@ -126,6 +126,7 @@ int run(const HydroFlags& f, const KhFlags& kf) {
   const auto files = output_names(run::run(*sim, run_options(*sim, f, t_end, info, progress, sample)));
   const double wall_run = std::chrono::duration<double>(std::chrono::steady_clock::now() - run0).count();
   const long long steps = sim->state().step - step0;
+  const long long updates = sim->state().particle_updates - updates0;
 
   // linear theory for the seed (transient included) at the SPH sample times
   const std::vector<double> Ml = scenes::kh_linear_amplitude(setup, f.gamma, ts);
@@ -160,6 +161,7 @@ int run(const HydroFlags& f, const KhFlags& kf) {
 
   JsonLine j;
   j.add("program", program).add("n", kf.n).add("N", N).add("t", sim->state().time).add("steps", steps);
+  j.add("particle_updates", updates).add("time_steps", f.time_steps);
   j.add("wall_s", wall).add("growth_rate", sigma).add("growth_rate_linear", sigma_lin_fit);
   j.add("growth_rate_eigenmode", sigma_lin).add("fit_from", fit_from).add("fit_to", fit_to);
   j.add("amplitude_initial", M0).add("amplitude_final", Ms.back()).add("amplitude_linear_final", Ml.back());

@@ -113,13 +113,14 @@ int run(const HydroFlags& f, const SedovFlags& sf) {
   const double volume = 1.0, u0 = setup.p0 / ((f.gamma - 1) * setup.rho0);
   const double E_expected = setup.E + u0 * setup.rho0 * volume;
 
-  const long long step0 = sim->state().step;
+  const long long step0 = sim->state().step, updates0 = sim->state().particle_updates;
   const auto run0 = std::chrono::steady_clock::now();
   Progress progress(t_end, sim->state().time);
   const auto files =
       output_names(run::run(*sim, run_options(*sim, f, t_end, info, progress, [](const Simulation<Scene>&) {})));
   const double wall_run = std::chrono::duration<double>(std::chrono::steady_clock::now() - run0).count();
   const long long steps = sim->state().step - step0;
+  const long long updates = sim->state().particle_updates - updates0;
 
   // ---- figures ----
   const auto& p = sim->particles();
@@ -181,6 +182,7 @@ int run(const HydroFlags& f, const SedovFlags& sf) {
 
   JsonLine j;
   j.add("program", program).add("dim", D).add("n", sf.per_side()).add("N", N).add("t", t).add("steps", steps);
+  j.add("particle_updates", updates).add("time_steps", f.time_steps);
   j.add("wall_s", wall).add("R_shock", R_shock).add("R_exact", R_exact).add("R_error", R_shock / R_exact - 1);
   j.add("L1_rho", L1).add("rho_max", rho_max).add("E_total", E_total).add("E_error", E_error);
   j.add("E_error_abs", std::abs(E_error)).add("momentum", mom);

@@ -185,6 +185,7 @@ int run(const HydroFlags& f, const TubeFlags& tf, Parameters<Scene> prm) {
                 static_cast<long long>(sim->state().step));
   std::fflush(stdout);
 
+  const long long updates0 = sim->state().particle_updates;
   Progress progress(t_end, sim->state().time);
   const auto files =
       output_names(run::run(*sim, run_options(*sim, f, t_end, info, progress, [](const Simulation<Scene>&) {})));
@@ -213,7 +214,9 @@ int run(const HydroFlags& f, const TubeFlags& tf, Parameters<Scene> prm) {
   JsonLine j;
   j.add("program", program).add("L1_rho", e.rho).add("L1_v", e.v).add("L1_p", e.p);
   j.add("n", static_cast<long long>(tube.n_tube)).add("N", sim->particles().size()).add("dim", D);
-  j.add("t", t).add("steps", static_cast<long long>(sim->state().step)).add("wall_s", wall);
+  j.add("t", t).add("steps", static_cast<long long>(sim->state().step));
+  j.add("particle_updates", static_cast<long long>(sim->state().particle_updates - updates0));
+  j.add("time_steps", f.time_steps).add("wall_s", wall);
   j.add("kernel", f.kernel).add("eta", f.eta_value()).add("viscosity", f.viscosity);
   j.add("conductivity", f.conductivity).add("xsph", f.xsph);
   if (tf.plan) {

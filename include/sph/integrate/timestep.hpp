@@ -20,6 +20,12 @@
 
 namespace sph {
 
+/// How the particles share the time step: all the smallest one (global), or each its own
+/// power-of-two fraction of a synchronisation interval (bins: integrate/time_bins.hpp).
+enum class TimeStepping { global, bins };
+
+inline const char* to_string(TimeStepping m) { return m == TimeStepping::bins ? "bins" : "global"; }
+
 template <class S = double>
 struct TimestepParams {
   S courant = S(0.3);   ///< C_cour (with v_sig ~ 2c: dt ~ 0.15 h/c)
@@ -35,6 +41,14 @@ struct TimestepParams {
   S velocity_tolerance = S(0);
   int max_corrections = 3;
   S dt_max = std::numeric_limits<S>::infinity();
+  /// Global steps, or individual steps on time bins (integrate/time_bins.hpp).
+  TimeStepping stepping = TimeStepping::global;
+  /// Bins: a particle's step is at most `limiter` times the smallest step of its neighbours
+  /// (Saitoh & Makino 2009, ApJ 697, L99); 0 switches the limiter off.
+  S limiter = S(4);
+  /// Bins: an inactive particle whose step exceeds `limiter` times that of an active neighbour
+  /// has its step cut short at once (Durier & Dalla Vecchia 2012, MNRAS 419, 465).
+  bool wake_up = true;
 
   void validate() const {
     if (!(courant > S(0) && courant <= S(1)))
@@ -47,6 +61,9 @@ struct TimestepParams {
     if (!(velocity_tolerance >= S(0)) || max_corrections < 0)
       throw InputError(message("TimestepParams: velocity_tolerance = ", velocity_tolerance,
                                ", max_corrections = ", max_corrections, " (need >= 0)"));
+    if (!(limiter == S(0) || (limiter >= S(2) && std::isfinite(limiter))))
+      throw InputError(message("TimestepParams: limiter = ", limiter,
+                               " (0 switches it off; else it must be >= 2: the bins differ by factors of 2)"));
     if (!(dt_min >= S(0)) || !(dt_max > dt_min))
       throw InputError(
           message("TimestepParams: dt_min = ", dt_min, ", dt_max = ", dt_max, " (need 0 <= dt_min < dt_max)"));
@@ -60,7 +77,8 @@ enum class TimestepCriterion {
   growth,
   maximum,
   elsewhere,  ///< a smaller step came from another process's particles, through the Reduction
-  gravity     ///< dt <= eta sqrt(epsilon / |a|) (gravity/module.hpp)
+  gravity,    ///< dt <= eta sqrt(epsilon / |a|) (gravity/module.hpp)
+  limiter     ///< bins: limiter x the smallest step of a neighbour (integrate/time_bins.hpp)
 };
 
 inline const char* to_string(TimestepCriterion c) {
@@ -72,6 +90,7 @@ inline const char* to_string(TimestepCriterion c) {
     case TimestepCriterion::maximum: return "dt_max";
     case TimestepCriterion::elsewhere: return "another process's";
     case TimestepCriterion::gravity: return "gravitational";
+    case TimestepCriterion::limiter: return "time-step limiter";
   }
   return "?";
 }
@@ -82,6 +101,28 @@ struct Timestep {
   std::size_t particle = 0;  ///< the particle that set dt (Courant or force)
   TimestepCriterion criterion = TimestepCriterion::maximum;
 };
+
+/// Particle i's own step: min(dt_max, C_cour h_i / v_sig,i, C_force sqrt(h_i/|a_i|), C_u u_i/|du_i|)
+/// (the last where u_i falls), and which condition set it.
+template <class P>
+Timestep<typename P::Scalar> particle_timestep(const P& p, const std::vector<typename P::Scalar>& vsig,
+                                               const TimestepParams<typename P::Scalar>& prm, std::size_t i) {
+  using S = typename P::Scalar;
+  Timestep<S> t{prm.dt_max, i, TimestepCriterion::maximum};
+  const S dc = prm.courant * p.h[i] / vsig[i];
+  if (dc < t.dt) t = {dc, i, TimestepCriterion::courant};
+  const S an = p.a.col(static_cast<Eigen::Index>(i)).norm();
+  if (an > S(0)) {
+    const S df = prm.force * std::sqrt(p.h[i] / an);
+    if (df < t.dt) t = {df, i, TimestepCriterion::force};
+  }
+  if constexpr (P::fields.energy)
+    if (prm.energy > S(0) && p.du[i] < S(0)) {
+      const S du = prm.energy * p.u[i] / -p.du[i];
+      if (du < t.dt) t = {du, i, TimestepCriterion::energy};
+    }
+  return t;
+}
 
 /// The CFL step of the current state. dt_previous <= 0 disables the growth limit (first step).
 /// A serial minimum over the particles of `active` (ties to the lowest index), so the result is
@@ -96,19 +137,8 @@ Timestep<typename P::Scalar> cfl_timestep(const P& p, const std::vector<typename
   Timestep<S> t;
   t.dt = prm.dt_max;
   for (std::size_t k = 0; k < active.size(p.size()); ++k) {
-    const std::size_t i = active[k];
-    const S dc = prm.courant * p.h[i] / vsig[i];
-    if (dc < t.dt) t = {dc, i, TimestepCriterion::courant};
-    const S an = p.a.col(static_cast<Eigen::Index>(i)).norm();
-    if (an > S(0)) {
-      const S df = prm.force * std::sqrt(p.h[i] / an);
-      if (df < t.dt) t = {df, i, TimestepCriterion::force};
-    }
-    if constexpr (P::fields.energy)
-      if (prm.energy > S(0) && p.du[i] < S(0)) {
-        const S du = prm.energy * p.u[i] / -p.du[i];
-        if (du < t.dt) t = {du, i, TimestepCriterion::energy};
-      }
+    const auto ti = particle_timestep(p, vsig, prm, active[k]);
+    if (ti.dt < t.dt) t = ti;
   }
   if (dt_previous > S(0) && prm.growth * dt_previous < t.dt) {
     t.dt = prm.growth * dt_previous;

@@ -9,6 +9,8 @@
 //   Fields/      one hard link per store field (x, v, a, ..., du, alpha, ...) to its dataset in
 //                PartType0: the snapshot's datasets are the store in its own precision, so the
 //                restart reuses them instead of storing the particles twice
+//   TimeSteps    (a run on time bins only) the step each particle allows next, in store order
+//                (integrate/time_bins.hpp): the bins of the next synchronisation interval
 //
 // write_snapshot(file, p, meta, &state) writes the group; read_snapshot<P>(file, &meta, &state)
 // checks and reads it (and then needs every field of P in the file).
@@ -31,7 +33,7 @@ namespace detail {
 /// Write /SPH/Restart (the group /SPH must exist) for a store of kind P whose datasets are in
 /// /PartType0 already.
 template <class P>
-void write_restart_group(const h5::Node& root, const RunState& state) {
+void write_restart_group(const h5::Node& root, const RunState& state, const std::vector<double>* time_steps = nullptr) {
   const h5::Node sph = h5::open_group(root, engine_group);
   const h5::Node g = h5::create_group(sph, "Restart");
   RunState::for_each_member(state, [&](std::string_view member, const auto& value) {
@@ -40,6 +42,10 @@ void write_restart_group(const h5::Node& root, const RunState& state) {
   h5::write_attribute(g, "Dimension", P::dim);
   h5::write_string_attribute(g, "Scalar type", scalar_type_name<typename P::Scalar>());
   h5::write_string_attribute(g, "Fields", field_list<P>());
+  if (time_steps) {
+    h5::Node ds = h5::create_dataset(g, "TimeSteps", time_steps->data(), {time_steps->size()}, {});
+    h5::close(ds);
+  }
   const h5::Node links = h5::create_group(g, "Fields");
   P::zip_fields([&](std::string_view field) {
     h5::link(root, std::string("/") + gas_group + "/" + std::string(layout_of(field).dataset), links,

@@ -348,4 +348,26 @@ Collisionless<S> read_collisionless(const std::filesystem::path& file) {
   return c;
 }
 
+/// The restart group's TimeSteps (a run on time bins: restart.hpp), n entries; empty when the
+/// file has none (written with global steps). InputError naming the file and dataset otherwise.
+inline std::vector<double> read_time_steps(const std::filesystem::path& file, std::size_t n) {
+  const std::string name = file.string();
+  h5::QuietErrors quiet;
+  if (H5Fis_hdf5(file.c_str()) <= 0) h5::fail(name, "", "not an HDF5 file");
+  const h5::Node root{h5::file_handle(H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), name,
+                                      "cannot open the HDF5 file (truncated or corrupt?)"),
+                      name, ""};
+  std::vector<double> steps;
+  if (!h5::has_link(root, engine_group)) return steps;
+  const h5::Node sph = h5::open_group(root, engine_group);
+  if (!h5::has_link(sph, "Restart")) return steps;
+  const h5::Node g = h5::open_group(sph, "Restart");
+  if (!h5::has_link(g, "TimeSteps")) return steps;
+  const h5::Node ds = h5::open_dataset(g, "TimeSteps");
+  detail::read_scalars(ds, steps, n);
+  for (std::size_t i = 0; i < n; ++i)
+    if (!(steps[i] > 0)) h5::fail(name, ds.label(), message("entry ", i, " is ", steps[i], " (a step must be > 0)"));
+  return steps;
+}
+
 }  // namespace sph::io

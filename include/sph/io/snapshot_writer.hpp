@@ -170,10 +170,12 @@ void write_metadata(const h5::Node& root, const SnapshotMeta& meta, std::uint64_
 /// group /SPH/Restart that lets a run continue from this file exactly (restart.hpp reads it).
 /// InputError naming the path when the directory is missing or unwritable, the disk is full,
 /// or the metadata is unusable; the previous file of that name is then left as it was.
-/// With `collisionless` (a scene with self-gravity), also the group PartType1 of its particles.
+/// With `collisionless` (a scene with self-gravity), also the group PartType1 of its particles;
+/// with `time_steps` (a run on time bins), the restart group's TimeSteps (restart.hpp).
 template <int D, class S, Fields F>
 void write_snapshot(const std::filesystem::path& file, const Particles<D, S, F>& p, const SnapshotMeta& meta,
-                    const RunState* restart = nullptr, const Collisionless<S>* collisionless = nullptr) {
+                    const RunState* restart = nullptr, const Collisionless<S>* collisionless = nullptr,
+                    const std::vector<double>* time_steps = nullptr) {
   using P = Particles<D, S, F>;
   const std::size_t n = p.size();
   detail::check_meta(file, meta, D);
@@ -269,7 +271,7 @@ void write_snapshot(const std::filesystem::path& file, const Particles<D, S, F>&
     }
 
     if (restart) {
-      detail::write_restart_group<P>(root, *restart);
+      detail::write_restart_group<P>(root, *restart, time_steps);
       progress(restart_group);
     }
 

@@ -1,8 +1,9 @@
 #pragma once
 // What the SPH example programs (sedov_blast, kelvin_helmholtz, gresho_vortex) share besides
 // cli.hpp and progress.hpp:
-//   - the common flags (--kernel --eta --viscosity --conductivity --xsph --cfl --t-end --gamma
-//     --out --snapshots --threads --restart) and their checks, each failure naming its flag;
+//   - the common flags (--kernel --eta --viscosity --conductivity --xsph --cfl --time-steps
+//     --t-end --gamma --out --snapshots --threads --restart) and their checks, each failure naming
+//     its flag;
 //   - the choice of scene from them: the kernel (with the dimension) is the one compile-time
 //     choice, each (D, kernel) a scene compiled once in the engine library
 //     (src/engine/program_scenes.hpp); viscosity and its switch, conductivity and XSPH are run-time
@@ -72,6 +73,7 @@ struct HydroFlags {
   std::string conductivity_text;  ///< as given: a number >= 0, true/on/yes (1) or false/off/no (0)
   double xsph = 0;                ///< XSPH epsilon; 0 = off
   double cfl = 0.3;
+  std::string time_steps = "global";  ///< global | bins (integrate/time_bins.hpp)
   std::optional<double> t_end;  ///< default: per example
   double gamma = 5.0 / 3.0;
   std::string out;  ///< default: output/<program>
@@ -108,6 +110,11 @@ inline void add_hydro_flags(CommandLine& cl, HydroFlags& f, const std::string& p
       .optional_value("1", "[ALPHA_U|true|false]");
   cl.add("--xsph", f.xsph, "XSPH drift epsilon in [0, 1] (0: off)").show_default();
   cl.add("--cfl", f.cfl, "Courant factor C in dt = C h / v_sig, 0 < C <= 1").show_default();
+  cl.add("--time-steps", f.time_steps,
+         "global (every particle the smallest step) | bins (each its own power-of-two step, with the "
+         "limiter and wake-up)")
+      .choices({"global", "bins"})
+      .show_default();
   cl.add("--t-end", f.t_end, "end time");
   cl.add("--gamma", f.gamma, "adiabatic index").show_default();
   cl.add("--out", f.out, "output directory (snapshots snapshot_NNNN.hdf5)").show_default();
@@ -209,6 +216,7 @@ Parameters<Scene> make_parameters(const HydroFlags& f, Physics base) {
   prm.eos.gamma = f.gamma;
   prm.h.eta = f.eta_value();
   prm.time.courant = f.cfl;
+  prm.time.stepping = f.time_steps == "bins" ? TimeStepping::bins : TimeStepping::global;
   prm.force.conductivity.alpha_u = f.conductivity;
   prm.force.xsph.epsilon = f.xsph;
   return prm;
@@ -247,7 +255,7 @@ std::map<std::string, std::string> physics_flags(const HydroFlags& f) {
   return {{"Flags:--kernel", Scene::Kernel::name}, {"Flags:--eta", num(f.eta_value())},
           {"Flags:--viscosity", f.viscosity},      {"Flags:--conductivity", num(f.conductivity)},
           {"Flags:--xsph", num(f.xsph)},           {"Flags:--cfl", num(f.cfl)},
-          {"Flags:--gamma", num(f.gamma)}};
+          {"Flags:--gamma", num(f.gamma)},         {"Flags:--time-steps", f.time_steps}};
 }
 
 /// What a snapshot records besides the Simulation (which gives the kernel, gamma, eta, viscosity,
