@@ -2,7 +2,8 @@
 # case runs the program with one bad flag and passes when it exits with status 2 after one line
 # on stderr that names the flag (src/apps/common/cli.hpp conventions); --help exits 0.
 # And one restart case per program: a run with 2 snapshots, and a second one restarted from the
-# middle snapshot, must print the same figures (every key of the JSON line but wall_s and steps).
+# middle snapshot, must print the same figures (every key of the JSON line but wall_s, and steps
+# and particle_updates, which count the work of each invocation), with global steps and on time bins.
 #
 # This file is both the list of cases (included by tests/CMakeLists.txt at configure time) and
 # the checker each case runs (cmake -P this file -DPROG=... -DARGS=a|b|c -DEXPECT_RC=2
@@ -42,7 +43,7 @@ if(CMAKE_SCRIPT_MODE_FILE AND MODE STREQUAL "restart")
   set(_compared 0)
   foreach(_k RANGE ${_last})
     string(JSON _key MEMBER "${_j1}" ${_k})
-    if(_key STREQUAL "wall_s" OR _key STREQUAL "steps")
+    if(_key STREQUAL "wall_s" OR _key STREQUAL "steps" OR _key STREQUAL "particle_updates")
       continue()
     endif()
     string(JSON _a GET "${_j1}" ${_key})
@@ -131,18 +132,24 @@ if(SPH_BUILD_EXAMPLES)
                        --fit-from 0.5 --fit-to 0.2 ${_out})
 
   # restarts continue bit-identically (small, short runs)
-  function(sph_example_restart_case prog)
+  function(sph_example_restart_case prog mode)
     if(NOT TARGET ${prog})
       return()
     endif()
-    string(REPLACE ";" "|" _joined "${ARGN}")
-    add_test(NAME "restart: ${prog} continues exactly"
+    string(REPLACE ";" "|" _joined "${ARGN};--time-steps;${mode}")
+    set(_name "restart: ${prog} continues exactly")
+    if(mode STREQUAL "bins")
+      set(_name "restart: ${prog} on time bins continues exactly")
+    endif()
+    add_test(NAME "${_name}"
       COMMAND ${CMAKE_COMMAND} -DMODE=restart -DPROG=$<TARGET_FILE:${prog}> "-DARGS=${_joined}"
-              -DDIR=${CMAKE_CURRENT_BINARY_DIR}/restart-output/${prog} -P ${_cli_script}
+              -DDIR=${CMAKE_CURRENT_BINARY_DIR}/restart-output/${prog}-${mode} -P ${_cli_script}
       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-    set_tests_properties("restart: ${prog} continues exactly" PROPERTIES LABELS "unit" TIMEOUT 300)
+    set_tests_properties("${_name}" PROPERTIES LABELS "unit" TIMEOUT 300)
   endfunction()
-  sph_example_restart_case(sedov_blast --dim 2 --n 24 --t-end 0.02 --viscosity switch)
-  sph_example_restart_case(kelvin_helmholtz --n 16 --t-end 0.1 --xsph 0.5)
-  sph_example_restart_case(gresho_vortex --n 24 --t-end 0.1 --kernel wendland-c2)
+  foreach(_mode global bins)
+    sph_example_restart_case(sedov_blast ${_mode} --dim 2 --n 24 --t-end 0.02 --viscosity switch)
+    sph_example_restart_case(kelvin_helmholtz ${_mode} --n 16 --t-end 0.1 --xsph 0.5)
+    sph_example_restart_case(gresho_vortex ${_mode} --n 24 --t-end 0.1 --kernel wendland-c2)
+  endforeach()
 endif()

@@ -263,8 +263,8 @@ void Simulation<Scene>::start() {
   const auto ts = next_timestep(S(0));
   state_.dt_next = double(ts.dt);
   check_state(p_, state_.step, state_.time);
-  check_timestep(p_, ts, prm_.time.dt_min, vsig_, state_.step, state_.time);
-  if (time_bins()) assign_steps(ParticleSet{}, false, false);
+  if (time_bins()) assign_steps(ParticleSet{}, false, false);  // each particle's step, with the floor
+  else check_timestep(p_, ts, prm_.time.dt_min, vsig_, state_.step, state_.time);
 }
 
 template <class Scene>
@@ -317,8 +317,7 @@ void Simulation<Scene>::validate_setup() {
     gravity_.check_setup(box_, p_, prm_.gravity);
     if (time_bins())
       throw InputError("Simulation: time.stepping = bins is not available with self-gravity yet (use global steps)");
-  }
-  else if (p_.empty()) throw InputError("Simulation: no particles");
+  } else if (p_.empty()) throw InputError("Simulation: no particles");
   for (std::size_t i = 0; i < p_.size(); ++i) {
     const auto c = static_cast<Eigen::Index>(i);
     for (int d = 0; d < D; ++d) {
@@ -508,8 +507,7 @@ void Simulation<Scene>::assign_steps(const ParticleSet& active, bool growth, boo
     b.allowed[i] = dt;
   }
   const double factor = double(prm_.time.limiter);
-  limit_steps(finder_, Kernel::support, active, is_active, own, factor, prm_.time.wake_up && open, b, limited,
-              wake_at);
+  limit_steps(finder_, Kernel::support, active, is_active, own, factor, prm_.time.wake_up && open, b, limited, wake_at);
   // the smallest step, for the floor (the first particle of the smallest, whatever the threads)
   Timestep<S> smallest{std::numeric_limits<S>::infinity(), 0, TimestepCriterion::maximum};
   for (std::size_t k = 0; k < na; ++k) {
@@ -546,8 +544,7 @@ void Simulation<Scene>::assign_steps(const ParticleSet& active, bool growth, boo
 }
 
 template <class Scene>
-void Simulation<Scene>::evaluate(S dt, bool initial, bool first_of_step, const ParticleSet& active,
-                                 const S* dt_each) {
+void Simulation<Scene>::evaluate(S dt, bool initial, bool first_of_step, const ParticleSet& active, const S* dt_each) {
   density_pass(initial, first_of_step ? dt : S(0), active, first_of_step ? dt_each : nullptr);
   finder_.refit_h(p_.h);
   apply_eos(prm_.eos, p_);

@@ -14,9 +14,10 @@
 // The energy goes into the particles within 2 h of the centre, weighted by the cubic spline
 // (scenes/sedov.hpp, which also defines the shock radius and the L1 window). Default kernel
 // Wendland C4 (2-D, 64^2, t = 0.05: L1(rho) 0.254 against 0.284 with the cubic spline; the
-// conductivity makes it worse here, 0.316), constant Monaghan viscosity. Bad command-line
-// input exits with status 2 and one line naming the flag; a run that goes unstable exits with
-// status 3 and the engine's diagnosis.
+// conductivity makes it worse here, 0.316), constant Monaghan viscosity, individual time steps
+// on time bins (--time-steps global for the reference) with the velocity corrector at 1e-3.
+// Bad command-line input exits with status 2 and one line naming the flag; a run that goes
+// unstable exits with status 3 and the engine's diagnosis.
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -208,6 +209,8 @@ int main(int argc, char** argv) {
   CommandLine cl{"Sedov-Taylor point blast in a periodic box, against the self-similar solution", program};
   HydroFlags f;
   f.kernel = "wendland-c4";
+  f.time_steps = "bins";  // the cold gas outside the shock takes long steps
+  f.corrector = 1e-3;     // with it, total energy to 2e-4 at 16^3 to t = 0.1 (bench/README.md)
   SedovFlags sf;
   add_hydro_flags(cl, f, program);
   cl.add("--dim", sf.dim, "dimension: 2 or 3").choices({2, 3}).show_default();

@@ -93,10 +93,11 @@ void write_snapshot(const std::filesystem::path& file, const Simulation<Scene>& 
   RunState state = sim.state();
   if (info.outputs_written) state.outputs_written = *info.outputs_written;
   const std::vector<double>* steps = sim.restart_time_steps();  // time bins: each particle's next step
-  if constexpr (Scene::fields.gravity)  // and the collisionless particles, as PartType1
+  if constexpr (Scene::fields.gravity)                          // and the collisionless particles, as PartType1
     write_snapshot(file, sim.particles(), snapshot_meta(sim, info), &state, &sim.collisionless(), steps);
-  else write_snapshot(file, sim.particles(), snapshot_meta(sim, info), &state,
-                           static_cast<const Collisionless<typename Scene::Scalar>*>(nullptr), steps);
+  else
+    write_snapshot(file, sim.particles(), snapshot_meta(sim, info), &state,
+                   static_cast<const Collisionless<typename Scene::Scalar>*>(nullptr), steps);
 }
 
 }  // namespace sph::io

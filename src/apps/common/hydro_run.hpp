@@ -1,7 +1,7 @@
 #pragma once
 // What the SPH example programs (sedov_blast, kelvin_helmholtz, gresho_vortex) share besides
 // cli.hpp and progress.hpp:
-//   - the common flags (--kernel --eta --viscosity --conductivity --xsph --cfl --time-steps
+//   - the common flags (--kernel --eta --viscosity --conductivity --xsph --cfl --time-steps --corrector
 //     --t-end --gamma --out --snapshots --threads --restart) and their checks, each failure naming
 //     its flag;
 //   - the choice of scene from them: the kernel (with the dimension) is the one compile-time
@@ -74,7 +74,8 @@ struct HydroFlags {
   double xsph = 0;                ///< XSPH epsilon; 0 = off
   double cfl = 0.3;
   std::string time_steps = "global";  ///< global | bins (integrate/time_bins.hpp)
-  std::optional<double> t_end;  ///< default: per example
+  double corrector = 0;               ///< velocity corrector tolerance (TimestepParams; 0 = off)
+  std::optional<double> t_end;        ///< default: per example
   double gamma = 5.0 / 3.0;
   std::string out;  ///< default: output/<program>
   int snapshots = 1;
@@ -114,6 +115,10 @@ inline void add_hydro_flags(CommandLine& cl, HydroFlags& f, const std::string& p
          "global (every particle the smallest step) | bins (each its own power-of-two step, with the "
          "limiter and wake-up)")
       .choices({"global", "bins"})
+      .show_default();
+  cl.add("--corrector", f.corrector,
+         "evaluate the forces again when the final kick moves a velocity by more than this times v_sig (0: off)")
+      .range(0, 1)
       .show_default();
   cl.add("--t-end", f.t_end, "end time");
   cl.add("--gamma", f.gamma, "adiabatic index").show_default();
@@ -217,6 +222,7 @@ Parameters<Scene> make_parameters(const HydroFlags& f, Physics base) {
   prm.h.eta = f.eta_value();
   prm.time.courant = f.cfl;
   prm.time.stepping = f.time_steps == "bins" ? TimeStepping::bins : TimeStepping::global;
+  prm.time.velocity_tolerance = f.corrector;
   prm.force.conductivity.alpha_u = f.conductivity;
   prm.force.xsph.epsilon = f.xsph;
   return prm;
@@ -255,7 +261,8 @@ std::map<std::string, std::string> physics_flags(const HydroFlags& f) {
   return {{"Flags:--kernel", Scene::Kernel::name}, {"Flags:--eta", num(f.eta_value())},
           {"Flags:--viscosity", f.viscosity},      {"Flags:--conductivity", num(f.conductivity)},
           {"Flags:--xsph", num(f.xsph)},           {"Flags:--cfl", num(f.cfl)},
-          {"Flags:--gamma", num(f.gamma)},         {"Flags:--time-steps", f.time_steps}};
+          {"Flags:--gamma", num(f.gamma)},         {"Flags:--time-steps", f.time_steps},
+          {"Flags:--corrector", num(f.corrector)}};
 }
 
 /// What a snapshot records besides the Simulation (which gives the kernel, gamma, eta, viscosity,

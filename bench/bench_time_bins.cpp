@@ -1,0 +1,121 @@
+// needs: cli
+// Individual time steps (issue 16): the 3-D Sedov blast of the sedov_blast example (its defaults:
+// Wendland C4, eta 1.8, Monaghan viscosity, asymmetric energy, C_cour 0.3, cubic lattice, periodic
+// unit box, E = 1, p0 = 1e-6) at each --n, run to --t-end once with global steps and once on time
+// bins (integrate/time_bins.hpp, limiter 4 with wake-up), in one process.
+//
+//   bench_time_bins [--n 32,64] [--t-end 0.05] [--threads 2] [--corrector 0]
+//
+// Per run one JSON line: n, N, time_steps, steps, particle_updates, wall_s, us_per_update,
+// R_shock, L1_rho, E_error; per n one line with the ratios global / bins of the updates and of the
+// wall time, and the relative differences of R_shock and L1_rho (bins against global). Particle
+// updates are deterministic; the wall times mean something only on an otherwise idle machine.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+#include "common/command_line.hpp"
+#include "engine/program_scenes.hpp"
+#include "problems/sedov.hpp"
+#include "sph/ics/lattice.hpp"
+#include "sph/integrate/diagnostics.hpp"
+#include "sph/reference/analytic/sedov.hpp"
+#include "sph/simulation.hpp"
+
+namespace {
+
+using namespace sph;
+using Scene = programs::ProgramScene<3, WendlandC4>;
+
+struct Figures {
+  long long steps = 0, updates = 0;
+  double wall = 0, R = 0, L1 = 0, E_error = 0;
+};
+
+Figures run(int n, double t_end, TimeStepping mode, double corrector) {
+  Box<3, double> box;
+  box.lo.setZero();
+  box.hi.setOnes();
+  box.periodic = {true, true, true};
+  const scenes::SedovSetup setup;
+  Parameters<Scene> prm;
+  prm.physics = Physics{.energy = EnergyForm::asymmetric};
+  prm.eos.gamma = 5.0 / 3.0;
+  prm.h.eta = 1.8;
+  prm.time.courant = 0.3;
+  prm.time.velocity_tolerance = corrector;
+  prm.time.stepping = mode;
+  auto blast = scenes::sedov_blast<Scene>(ics::cubic_lattice<3, double>(box, n), box, setup, prm.eos, 1.8);
+  const double e0 = blast.total_energy;
+  const auto t0 = std::chrono::steady_clock::now();
+  Simulation<Scene> sim(std::move(blast.particles), prm, box);
+  const long long u0 = sim.state().particle_updates;
+  sim.advance_to(t_end);
+  Figures f;
+  f.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  f.steps = sim.state().step;
+  f.updates = sim.state().particle_updates - u0;
+  const auto& p = sim.particles();
+  const Vec<3, double> centre = Vec<3, double>::Constant(0.5);
+  const analytic::SedovTaylor exact(3, prm.eos.gamma, setup.E, setup.rho0);
+  f.R = scenes::peak_radius(scenes::radial_profile(p, box, centre, 0.5 / n, 0.5));
+  f.L1 = scenes::sedov_l1_density(p, box, centre, exact, t_end, std::min(1.5 * exact.shock_radius(t_end), 0.5));
+  f.E_error = (conserved(p).total_energy() - e0) / e0;
+  return f;
+}
+
+std::vector<int> parse_ints(const std::string& s) {
+  std::vector<int> v;
+  std::stringstream in(s);
+  std::string item;
+  while (std::getline(in, item, ',')) v.push_back(std::stoi(item));
+  return v;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  sph::examples::CommandLine cl{"Sedov 3-D with global steps against time bins", "bench_time_bins"};
+  std::string ns = "32,64";
+  double t_end = 0.05, corrector = 0;
+  int threads = 0;
+  cl.add("--n", ns, "particles per side, comma separated");
+  cl.add("--t-end", t_end, "end time").positive();
+  cl.add("--threads", threads, "OpenMP threads (0: the default)");
+  cl.add("--corrector", corrector, "velocity corrector tolerance (0: off, the example's default)");
+  if (auto exit_code = cl.parse(argc, argv)) return *exit_code;
+#ifdef _OPENMP
+  if (threads > 0) omp_set_num_threads(threads);
+#endif
+  try {
+    for (int n : parse_ints(ns)) {
+      Figures g, b;
+      for (TimeStepping mode : {TimeStepping::global, TimeStepping::bins}) {
+        const Figures f = run(n, t_end, mode, corrector);
+        std::printf(
+            "{\"bench\": \"time_bins\", \"n\": %d, \"N\": %lld, \"time_steps\": \"%s\", \"t\": %g, \"steps\": %lld, "
+            "\"particle_updates\": %lld, \"wall_s\": %.4g, \"us_per_update\": %.4g, \"R_shock\": %.6g, "
+            "\"L1_rho\": %.6g, \"E_error\": %.4g}\n",
+            n, static_cast<long long>(n) * n * n, to_string(mode), t_end, f.steps, f.updates, f.wall,
+            1e6 * f.wall / double(f.updates), f.R, f.L1, f.E_error);
+        std::fflush(stdout);
+        (mode == TimeStepping::global ? g : b) = f;
+      }
+      std::printf(
+          "{\"bench\": \"time_bins_ratio\", \"n\": %d, \"updates_global_over_bins\": %.4g, "
+          "\"wall_global_over_bins\": %.4g, \"R_rel_diff\": %.3e, \"L1_rel_diff\": %.3e}\n",
+          n, double(g.updates) / double(b.updates), g.wall / b.wall, b.R / g.R - 1, b.L1 / g.L1 - 1);
+    }
+  } catch (const sph::Error& e) {
+    std::fprintf(stderr, "bench_time_bins: %s\n", e.what());
+    return 3;
+  }
+  return 0;
+}
