@@ -72,12 +72,13 @@ struct SedovFigures {
   double u_min_ratio = 1;  ///< smallest u / u0 of the cold gas (overshoot: u below its start)
 };
 
-SedovFigures sedov_figures(int n, double t_end, const Parameters<Sedov3>& prm) {
+/// The run to t_end, synchronised (and its energy sampled) every `sample`.
+SedovFigures sedov_figures(int n, double t_end, const Parameters<Sedov3>& prm, double sample = 0.01) {
   double e0 = 0;
   auto sim = sedov_simulation(n, prm, &e0);
   SedovFigures f;
   const double u0 = scenes::SedovSetup{}.p0 / ((prm.eos.gamma - 1) * scenes::SedovSetup{}.rho0);
-  for (double t = 0.01; t <= t_end + 1e-12; t += 0.01) {
+  for (double t = sample; t <= t_end + 1e-12; t += sample) {
     sim.advance_to(std::min(t, t_end));
     REQUIRE(sim.synchronised());
     f.worst_dE = std::max(f.worst_dE, std::abs(conserved(sim.particles()).total_energy() - e0) / e0);
@@ -163,13 +164,13 @@ TEST_CASE("Sedov 3-D 16^3 to t = 0.1 on bins: energy to 2e-4, shock radius and L
 
 TEST_CASE("Sedov on bins without the limiter and wake-up fails, with them it holds") {
   // Without the limiter the cold gas sits in the largest bin (its sound speed is 1e-3 of the
-  // blast's signal speeds) while the shock runs into it: it takes its step with the forces of
-  // its start and overshoots.
-  const auto with = sedov_figures(12, 0.05, sedov_parameters(TimeStepping::bins));
+  // blast's signal speeds), here the whole run in one interval, while the shock runs into it: it
+  // takes its step with the forces of its start and the shock's work on it is lost.
+  const auto with = sedov_figures(12, 0.05, sedov_parameters(TimeStepping::bins), 0.05);
   SedovFigures without;
   bool unstable = false;
   try {
-    without = sedov_figures(12, 0.05, sedov_parameters(TimeStepping::bins, 0, false));
+    without = sedov_figures(12, 0.05, sedov_parameters(TimeStepping::bins, 0, false), 0.05);
   } catch (const InstabilityError& e) {
     unstable = true;
     UNSCOPED_INFO("without the limiter: " << e.what());
@@ -253,7 +254,8 @@ TEST_CASE("bins: steps are powers of two on their own boundaries, grow by one bi
 }
 
 TEST_CASE("bins: a target time that is no bin boundary is reached exactly, all particles synchronised") {
-  auto sim = sedov_simulation(10, sedov_parameters(TimeStepping::bins));
+  double e0 = 0;
+  auto sim = sedov_simulation(10, sedov_parameters(TimeStepping::bins), &e0);
   auto ref = sedov_simulation(10, sedov_parameters(TimeStepping::global));
   const double t1 = 0.0123456789, t2 = 0.0200000001;
   sim.advance_to(t1);
@@ -267,33 +269,34 @@ TEST_CASE("bins: a target time that is no bin boundary is reached exactly, all p
   ref.advance_to(t2);
   CHECK(sim.state().time == t2);
   CHECK(sim.synchronised());
-  // the synchronised state is the global-step state up to the integration error
+  // the synchronised state is the global-step state up to the integration error, and conserves
+  // the total energy E + u0 M
   const auto a = conserved(sim.particles()), b = conserved(ref.particles());
   CHECK(a.kinetic == Approx(b.kinetic).epsilon(0.02));
-  CHECK(a.total_energy() == Approx(b.total_energy()).epsilon(1e-4));
+  CHECK(a.total_energy() == Approx(e0).epsilon(2e-4));
 }
 
 TEST_CASE("bins: dt_max caps every step and the interval, dt_min stops a run whose steps fall below it") {
   auto prm = sedov_parameters(TimeStepping::bins);
-  prm.time.dt_max = 1e-3;
+  prm.time.dt_max = 2e-3;  // above the blast's first steps, far below the cold gas's
   auto sim = sedov_simulation(10, prm);
   int intervals = 0;
-  block_steps_to(sim, 0.005, [&](const Simulation<Sedov3>& s, long long) {
+  block_steps_to(sim, 0.01, [&](const Simulation<Sedov3>& s, long long) {
     if (s.synchronised()) {
       ++intervals;
       return;
     }
-    CHECK(s.bins().line.length <= 1e-3);
-    for (std::size_t i = 0; i < s.particles().size(); ++i) CHECK(s.bins().step_of(i) <= 1e-3);
+    CHECK(s.bins().line.length <= 2e-3);
+    for (std::size_t i = 0; i < s.particles().size(); ++i) CHECK(s.bins().step_of(i) <= 2e-3);
   });
-  CHECK(sim.state().time == 0.005);
+  CHECK(sim.state().time == 0.01);
   // the cold gas takes dt_max: one interval of dt_max each (the last may be split in two by the
   // landing rule when the time left comes out a rounding error above dt_max)
   CHECK(intervals >= 5);
   CHECK(intervals <= 6);
 
   auto floor = sedov_parameters(TimeStepping::bins);
-  floor.time.dt_min = 1e-3;  // above the blast's own steps
+  floor.time.dt_min = 1e-2;  // above the blast's own steps: the first bins are refused
   CHECK_THROWS_WITH(sedov_simulation(10, floor), Catch::Contains("dt_min"));
 }
 

@@ -447,6 +447,7 @@ typename Simulation<Scene>::S Simulation<Scene>::bin_step(double t) {
     drift_bins(p_, b, dt, box_);
     b.now = next;
     predict_bins(p_, b, rates());
+    if (prm_.physics.density == DensityMethod::summation) predict_density(p_, b, dt);
     check_drift(p_, box_, state_.step + 1, state_.time);
     order_and_index();  // reorders the store and the bins: from here on, indices are the new ones
     const ParticleSet active = b.active();
@@ -561,7 +562,8 @@ void Simulation<Scene>::evaluate(S dt, bool initial, bool first_of_step, const P
 template <class Scene>
 void Simulation<Scene>::density_pass(bool initial, S predict_dt, const ParticleSet& active, const S* dt_each) {
   const bool continuity = prm_.physics.density == DensityMethod::continuity;
-  const bool gradients = prm_.physics.needs_velocity_gradients() || continuity;
+  // time bins: div v also predicts the density and h of inactive particles (predict_density)
+  const bool gradients = prm_.physics.needs_velocity_gradients() || continuity || (time_bins() && F.velocity_gradients);
   auto rates = [this, continuity, gradients](Index i, const auto& cache, S h) {
     if (continuity) p_.omega[i] = S(1);
     if (!gradients) return;

@@ -15,7 +15,8 @@
 // (scenes/sedov.hpp, which also defines the shock radius and the L1 window). Default kernel
 // Wendland C4 (2-D, 64^2, t = 0.05: L1(rho) 0.254 against 0.284 with the cubic spline; the
 // conductivity makes it worse here, 0.316), constant Monaghan viscosity, individual time steps
-// on time bins (--time-steps global for the reference) with the velocity corrector at 1e-3.
+// on time bins (--time-steps global for the reference): 3-D, 16^3, t = 0.1, total energy to
+// -1.1e-4 on bins, -6.8e-4 with global steps.
 // Bad command-line input exits with status 2 and one line naming the flag; a run that goes
 // unstable exits with status 3 and the engine's diagnosis.
 #include <chrono>
@@ -209,8 +210,7 @@ int main(int argc, char** argv) {
   CommandLine cl{"Sedov-Taylor point blast in a periodic box, against the self-similar solution", program};
   HydroFlags f;
   f.kernel = "wendland-c4";
-  f.time_steps = "bins";  // the cold gas outside the shock takes long steps
-  f.corrector = 1e-3;     // with it, total energy to 2e-4 at 16^3 to t = 0.1 (bench/README.md)
+  f.time_steps = "bins";  // the cold gas outside the shock takes long steps (bench/README.md)
   SedovFlags sf;
   add_hydro_flags(cl, f, program);
   cl.add("--dim", sf.dim, "dimension: 2 or 3").choices({2, 3}).show_default();

@@ -206,6 +206,29 @@ void predict_bins(P& p, const TimeBins<D, S>& b, KickRates r) {
   }
 }
 
+/// The density and h of the particles whose step does not end at the current tick, carried over
+/// the block step dt by their velocity divergence (as GADGET-2 predicts them; Springel 2005,
+/// MNRAS 364, 1105): rho *= exp(-dt div v), h *= exp(dt div v / D). Needs the div v field; the
+/// particles that are active now get both from the density pass instead.
+template <class P, int D, class S>
+void predict_density(P& p, const TimeBins<D, S>& b, S dt) {
+  if constexpr (P::fields.velocity_gradients) {
+    const std::size_t n = p.size();
+#pragma omp parallel for schedule(static) if (n >= min_parallel_particles)
+    for (long long ii = 0; ii < static_cast<long long>(n); ++ii) {
+      const auto i = static_cast<std::size_t>(ii);
+      if (b.end[i] == b.now) continue;
+      const S x = dt * p.divv[i];
+      p.rho[i] *= std::exp(-x);
+      p.h[i] *= std::exp(x / S(D));
+    }
+  } else {
+    (void)p;
+    (void)b;
+    (void)dt;
+  }
+}
+
 /// The limiter pass over the active particles (after their new own steps `own[i]` are known):
 /// allowed[i] = min(own[i], f min_j dt_j) over the neighbours j within the support (symmetric:
 /// |r_ij| < support max(h_i, h_j)), dt_j = own[j] for an active j and its current step for an
