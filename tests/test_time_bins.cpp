@@ -8,7 +8,6 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
-#include <cstring>
 #include <map>
 #include <vector>
 
@@ -17,6 +16,7 @@
 #endif
 
 #include "engine/program_scenes.hpp"  // the program scenes are compiled once, in sph_engine
+#include "io_test_support.hpp"        // differing_fields (no HDF5)
 #include "problems/sedov.hpp"
 #include "problems/shock_tube.hpp"
 #include "sph/ics/lattice.hpp"
@@ -107,25 +107,6 @@ void block_steps_to(Simulation<Scene>& sim, double t, Check&& check) {
 }
 
 bool is_power_of_two(IntegerTime x) { return x > 0 && (x & (x - 1)) == 0; }
-
-template <class P>
-bool bit_identical(const P& a, const P& b) {
-  bool same = a.size() == b.size();
-  P::zip_fields(
-      [&](std::string_view name, const auto& fa, const auto& fb) {
-    if constexpr (requires {
-                    fa.data();
-                    fa.size();
-                  }) {
-      const bool eq = fa.size() == fb.size() &&
-                      std::memcmp(fa.data(), fb.data(), sizeof(*fa.data()) * static_cast<std::size_t>(fa.size())) == 0;
-      if (!eq) UNSCOPED_INFO("field " << name << " differs");
-      same = same && eq;
-    }
-      },
-      a, b);
-  return same;
-}
 
 }  // namespace
 
@@ -311,7 +292,9 @@ TEST_CASE("bins: results do not depend on the number of threads") {
   };
   const auto one = run(1), two = run(2);
   omp_set_num_threads(saved);
-  CHECK(bit_identical(one, two));
+  const auto diff = test::differing_fields(one, two);
+  for (const auto& d : diff) UNSCOPED_INFO("field " << d << " differs");
+  CHECK(diff.empty());
 #else
   SUCCEED("built without OpenMP");
 #endif
