@@ -14,9 +14,11 @@
 // The energy goes into the particles within 2 h of the centre, weighted by the cubic spline
 // (scenes/sedov.hpp, which also defines the shock radius and the L1 window). Default kernel
 // Wendland C4 (2-D, 64^2, t = 0.05: L1(rho) 0.254 against 0.284 with the cubic spline; the
-// conductivity makes it worse here, 0.316), constant Monaghan viscosity. Bad command-line
-// input exits with status 2 and one line naming the flag; a run that goes unstable exits with
-// status 3 and the engine's diagnosis.
+// conductivity makes it worse here, 0.316), constant Monaghan viscosity, individual time steps
+// on time bins (--time-steps global for the reference): 3-D, 16^3, t = 0.1, total energy to
+// -1.1e-4 on bins, -6.8e-4 with global steps.
+// Bad command-line input exits with status 2 and one line naming the flag; a run that goes
+// unstable exits with status 3 and the engine's diagnosis.
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -113,13 +115,14 @@ int run(const HydroFlags& f, const SedovFlags& sf) {
   const double volume = 1.0, u0 = setup.p0 / ((f.gamma - 1) * setup.rho0);
   const double E_expected = setup.E + u0 * setup.rho0 * volume;
 
-  const long long step0 = sim->state().step;
+  const long long step0 = sim->state().step, updates0 = sim->state().particle_updates;
   const auto run0 = std::chrono::steady_clock::now();
   Progress progress(t_end, sim->state().time);
   const auto files =
       output_names(run::run(*sim, run_options(*sim, f, t_end, info, progress, [](const Simulation<Scene>&) {})));
   const double wall_run = std::chrono::duration<double>(std::chrono::steady_clock::now() - run0).count();
   const long long steps = sim->state().step - step0;
+  const long long updates = sim->state().particle_updates - updates0;
 
   // ---- figures ----
   const auto& p = sim->particles();
@@ -181,6 +184,7 @@ int run(const HydroFlags& f, const SedovFlags& sf) {
 
   JsonLine j;
   j.add("program", program).add("dim", D).add("n", sf.per_side()).add("N", N).add("t", t).add("steps", steps);
+  j.add("particle_updates", updates).add("time_steps", f.time_steps);
   j.add("wall_s", wall).add("R_shock", R_shock).add("R_exact", R_exact).add("R_error", R_shock / R_exact - 1);
   j.add("L1_rho", L1).add("rho_max", rho_max).add("E_total", E_total).add("E_error", E_error);
   j.add("E_error_abs", std::abs(E_error)).add("momentum", mom);
@@ -206,6 +210,7 @@ int main(int argc, char** argv) {
   CommandLine cl{"Sedov-Taylor point blast in a periodic box, against the self-similar solution", program};
   HydroFlags f;
   f.kernel = "wendland-c4";
+  f.time_steps = "bins";  // the cold gas outside the shock takes long steps (bench/README.md)
   SedovFlags sf;
   add_hydro_flags(cl, f, program);
   cl.add("--dim", sf.dim, "dimension: 2 or 3").choices({2, 3}).show_default();
