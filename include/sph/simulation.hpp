@@ -63,12 +63,14 @@ class Simulation {
              const Reduction& reduction = single_process());
 
   // ---- gravity: a scene with Fields::gravity may also hold collisionless particles ----
+  // (The out-of-line constructors spell the constraint Scene::fields.gravity: clang 14 does not
+  // find the class member F in the trailing requires-clause of an out-of-line definition.)
   /// Start a run with gas (may be empty) and collisionless particles.
   Simulation(P gas, Collisionless<S> stars, Parameters<Scene> prm, Box<D, S> box,
-             const Reduction& reduction = single_process()) requires(F.gravity);
+             const Reduction& reduction = single_process()) requires(Scene::fields.gravity);
   /// Restart with gas and collisionless particles as saved (in the order saved).
   Simulation(P gas, Collisionless<S> stars, Parameters<Scene> prm, Box<D, S> box, const RunState& state,
-             const Reduction& reduction = single_process()) requires(F.gravity);
+             const Reduction& reduction = single_process()) requires(Scene::fields.gravity);
   const Collisionless<S>& collisionless() const requires(F.gravity) { return gravity_.stars; }
   Collisionless<S>& collisionless() requires(F.gravity) { return gravity_.stars; }
   /// Conserved totals (integrate/diagnostics.hpp) of the gas and, with gravity, of the
@@ -170,7 +172,7 @@ Simulation<Scene>::Simulation(P particles, Parameters<Scene> prm, Box<D, S> box,
 
 template <class Scene>
 Simulation<Scene>::Simulation(P gas, Collisionless<S> stars, Parameters<Scene> prm, Box<D, S> box,
-                              const Reduction& reduction) requires(F.gravity)
+                              const Reduction& reduction) requires(Scene::fields.gravity)
     : p_(std::move(gas)), prm_(prm), box_(box), reduce_(&reduction) {
   gravity_.stars = std::move(stars);
   start();
@@ -178,7 +180,7 @@ Simulation<Scene>::Simulation(P gas, Collisionless<S> stars, Parameters<Scene> p
 
 template <class Scene>
 Simulation<Scene>::Simulation(P gas, Collisionless<S> stars, Parameters<Scene> prm, Box<D, S> box,
-                              const RunState& state, const Reduction& reduction) requires(F.gravity)
+                              const RunState& state, const Reduction& reduction) requires(Scene::fields.gravity)
     : p_(std::move(gas)), prm_(prm), box_(box), state_(state), reduce_(&reduction) {
   gravity_.stars = std::move(stars);
   validate_setup();

@@ -8,6 +8,7 @@ find_package(CLI11 REQUIRED)
 add_library(sph_command_line STATIC common/command_line.cpp)
 target_include_directories(sph_command_line PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sph_command_line PRIVATE CLI11::CLI11 sph_warnings)
+target_compile_features(sph_command_line PUBLIC cxx_std_17)  # clang defaults to C++14
 
 file(GLOB _sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 foreach(src IN LISTS _sources)

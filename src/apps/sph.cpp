@@ -14,7 +14,10 @@
 //
 // Exit status: 0 done; 2 bad input (one line naming the file, line and key, or the flag), before
 // any step is taken; 3 the run went unstable (the engine's diagnosis); 4 interrupted by SIGINT or
-// SIGTERM, after writing a restart snapshot (its path is printed; --restart continues it exactly).
+// SIGTERM, after writing a restart snapshot (its path is printed; --restart continues it exactly);
+// 5 an output could not be written once the run had started (disk full, RLIMIT_FSIZE, directory
+// no longer writable): one line naming the file and the system's reason, and the last complete
+// snapshot, which --restart continues (no file is left half-written under a final name).
 #include <hdf5.h>
 
 #include <algorithm>
@@ -28,6 +31,7 @@
 #include <string>
 #include <vector>
 
+#include "common/file_header.hpp"
 #include "common/hydro_run.hpp"
 #include "params/run_config.hpp"
 #include "problems/gresho.hpp"
@@ -50,36 +54,20 @@ const std::string program = "sph";
 volatile std::sig_atomic_t stop_requested = 0;
 extern "C" void request_stop(int) { stop_requested = 1; }
 
+/// Exit status of a run whose output failed after the first step (see the top of this file).
+constexpr int output_failed = 5;
+
+/// Where a run is, for the message of a failed output: set once the steps begin.
+struct RunPosition {
+  bool stepping = false;
+  std::string last_snapshot;  ///< the newest complete snapshot written by this run
+};
+RunPosition position;
+
 /// Thrown from the step callback after the restart snapshot of an interrupted run is written.
 struct Interrupted {
   std::string file;
 };
-
-// ---- what a file holds ----------------------------------------------------------------------
-
-struct FileHeader {
-  int dimension = 3;
-  std::vector<long long> counts;  ///< NumPart_ThisFile
-  std::vector<double> box;        ///< BoxSize
-};
-
-FileHeader read_header(const fs::path& file) {
-  const std::string name = file.string();
-  std::error_code ec;
-  if (!fs::is_regular_file(file, ec)) throw InputError(message("'", name, "': no such file"));
-  io::h5::QuietErrors quiet;
-  if (H5Fis_hdf5(file.c_str()) <= 0) throw InputError(message("'", name, "': not an HDF5 file"));
-  const io::h5::Node root{io::h5::file_handle(H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), name,
-                                              "cannot open the HDF5 file (truncated or corrupt?)"),
-                          name, ""};
-  const io::h5::Node header = io::h5::open_group(root, "Header");
-  FileHeader h;
-  if (io::h5::has_attribute(header, "Dimension")) h.dimension = io::h5::read_attribute_value<int>(header, "Dimension");
-  if (io::h5::has_attribute(header, "NumPart_ThisFile"))
-    h.counts = io::h5::read_numeric_attribute<long long>(header, "NumPart_ThisFile");
-  if (io::h5::has_attribute(header, "BoxSize")) h.box = io::h5::read_numeric_attribute<double>(header, "BoxSize");
-  return h;
-}
 
 // ---- sph run ------------------------------------------------------------------------------------
 
@@ -130,7 +118,7 @@ std::vector<double> output_times(const params::RunConfig& c) {
 template <class Scene>
 class Statistics {
  public:
-  Statistics(const fs::path& file, double delta, bool append) : delta_(delta) {
+  Statistics(const fs::path& file, double delta, bool append) : file_(file), delta_(delta) {
     out_.open(file, append ? std::ios::app : std::ios::trunc);
     if (!out_) throw InputError(message("cannot write '", file.string(), "'"));
     if (!append)
@@ -149,6 +137,7 @@ class Statistics {
                   c.total_energy(), mom(0), mom(1), mom(2), c.angular_momentum[0], c.angular_momentum[1],
                   c.angular_momentum[2], c.mass);
     out_ << b << std::flush;
+    if (!out_) throw InputError(message("cannot write '", file_.string(), "' (disk full?)"));
     if (delta_ > 0)
       while (next_ <= t) next_ += delta_;
   }
@@ -157,6 +146,7 @@ class Statistics {
   }
 
  private:
+  fs::path file_;
   std::ofstream out_;
   double delta_, next_ = 0;
 };
@@ -187,12 +177,7 @@ int run_scene(const params::RunConfig& c, const RunFlags& f) {
     io::ReadOptions ro;
     ro.kernel_support = Scene::Kernel::support;
     ro.file_kernel_gamma = Scene::Kernel::support;
-    const FileHeader hdr = read_header(c.file_name);
-    if (hdr.counts.empty() || hdr.counts[0] <= 0)
-      throw InputError(message("'", c.file_name, "': Header/NumPart_ThisFile holds no gas particles (PartType0)"));
-    double volume = 1;
-    for (int d = 0; d < D; ++d) volume *= hdr.box.empty() ? 1.0 : hdr.box[hdr.box.size() == 1 ? 0 : std::size_t(d)];
-    ro.missing_h = c.eta * std::pow(volume / double(hdr.counts[0]), 1.0 / D);
+    ro.missing_h = first_guess_h(read_header(c.file_name), c.file_name, D, c.eta);
     io::SnapshotMeta meta;
     P p = io::read_snapshot<P>(c.file_name, &meta, nullptr, ro);
     if (!(meta.units == io::Units{}) && !(meta.units == internal_units(c)))
@@ -239,6 +224,7 @@ int run_scene(const params::RunConfig& c, const RunFlags& f) {
     const fs::path file = snapshot_file(k);
     io::write_snapshot(file, s, at);
     next_output = k + 1;
+    position.last_snapshot = file.string();
     return file.string();
   };
   Progress progress(c.time_end, sim->state().time);
@@ -254,6 +240,7 @@ int run_scene(const params::RunConfig& c, const RunFlags& f) {
     }
   };
   const long long step0 = sim->state().step;
+  position.stepping = true;
   const run::RunResult result = run::run(*sim, opt);
   stats.maybe_write(*sim, true);
   const double E1 = conserved(sim->particles()).total_energy();
@@ -318,6 +305,15 @@ int cmd_run(int argc, char** argv) {
     std::fprintf(stderr, "%s: unstable: %s\n", program.c_str(), e.what());
     return 3;
   } catch (const InputError& e) {
+    if (position.stepping) {
+      std::fprintf(stderr, "%s: error: output failed during the run: %s (%s)\n", program.c_str(), e.what(),
+                   position.last_snapshot.empty()
+                       ? "no snapshot of this run was complete"
+                       : message("the last complete snapshot is ", position.last_snapshot, "; continue with: sph run ",
+                                 f.params, " --restart ", position.last_snapshot)
+                             .c_str());
+      return output_failed;
+    }
     std::fprintf(stderr, "%s: error: %s\n", program.c_str(), e.what());
     return bad_input;
   }
@@ -482,6 +478,12 @@ int main(int argc, char** argv) {
       "       sph ic SCENE --out FILE [options]     (SCENE: sod | sedov | gresho | kelvin-helmholtz)\n"
       "       sph info FILE\n"
       "       sph COMMAND --help                     the options of a command\n";
+  // HDF5 1.10 keeps a file whose close failed (disk full) open and crashes closing it again at
+  // exit: the program closes every file itself, so the library's exit handler is not needed.
+  H5dont_atexit();
+  // A write past RLIMIT_FSIZE fails (EFBIG) and is reported like a full disk, instead of the
+  // signal killing the process and leaving a temporary file behind.
+  std::signal(SIGXFSZ, SIG_IGN);
   if (argc < 2) {
     std::fprintf(stderr, "%s", usage.c_str());
     return bad_input;

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -53,8 +54,32 @@ bool read_boolean(const std::string& text, bool* value) {
   return true;
 }
 
+// Whether text is printable UTF-8 (YAML 1.2, sec. 5.1: no control characters but tab); else the
+// offending byte's position and value in why. A value goes into file names and back into
+// used_parameters.yml, so what is refused here could not be written back faithfully.
+bool printable_utf8(const std::string& text, std::string* why) {
+  const auto* b = reinterpret_cast<const unsigned char*>(text.data());
+  const std::size_t n = text.size();
+  for (std::size_t i = 0; i < n;) {
+    const unsigned c = b[i];
+    std::size_t len = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xe ? 3 : (c >> 3) == 0x1e ? 4 : 0;
+    bool ok = len > 0 && i + len <= n && c != 0xc0 && c != 0xc1 && c < 0xf5;
+    for (std::size_t k = 1; ok && k < len; ++k) ok = (b[i + k] & 0xc0) == 0x80;
+    if (ok && len == 1) ok = (c >= 0x20 && c != 0x7f) || c == '\t';
+    if (!ok) {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "0x%02x", c);
+      *why = message("byte ", i + 1, " (", hex, ") is a control character or not UTF-8");
+      return false;
+    }
+    i += len;
+  }
+  return true;
+}
+
 // A scalar of the kind asked for, or the reason it is not one.
 bool check_kind(const std::string& text, ValueKind kind, std::string* why) {
+  if (!printable_utf8(text, why)) return false;
   switch (kind) {
     case ValueKind::text: return true;
     case ValueKind::boolean: {
@@ -122,8 +147,10 @@ ParameterFile ParameterFile::parse(const std::string& text, const std::string& n
     if (std::find(sections.begin(), sections.end(), s) == sections.end()) sections.push_back(s);
 
   for (const auto& sec : root) {
-    const std::string section = sec.first.as<std::string>();
     const int sec_line = sec.first.Mark().line + 1;
+    if (!sec.first.IsScalar())  // a complex key ("? [a, b]"): as<std::string> would throw
+      throw InputError(message(name, ":", sec_line, ": a section name must be a plain name"));
+    const std::string section = sec.first.as<std::string>();
     if (const auto r = schema.refused.find(section); r != schema.refused.end())
       throw InputError(message(name, ":", sec_line, ": section '", section, "': ", r->second));
     if (std::find(sections.begin(), sections.end(), section) == sections.end())
@@ -137,8 +164,10 @@ ParameterFile ParameterFile::parse(const std::string& text, const std::string& n
       if (k.section == section) known.push_back(k.key);
     const auto ignored_it = schema.swift_ignored.find(section);
     for (const auto& kv : sec.second) {
-      const std::string key = kv.first.as<std::string>();
       const int line = kv.first.Mark().line + 1;
+      if (!kv.first.IsScalar())
+        throw InputError(message(name, ":", line, ": section '", section, "': a key must be a plain name"));
+      const std::string key = kv.first.as<std::string>();
       const auto spec_it = std::find_if(schema.keys.begin(), schema.keys.end(),
                                         [&](const KeySpec& k) { return k.section == section && k.key == key; });
       if (spec_it == schema.keys.end()) {

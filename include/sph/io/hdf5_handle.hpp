@@ -10,6 +10,7 @@
 // complaint (`error_detail`).
 #include <hdf5.h>
 
+#include <algorithm>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -72,8 +73,17 @@ inline std::string error_detail() {
       &descs);
   H5Eclear2(H5E_DEFAULT);
   if (descs.empty()) return {};
-  std::string out = descs.back();
+  std::string last = descs.back();
+  // A failed system call is described over several lines with all its arguments ("file write
+  // failed: time = ..., errno = 27, error message = 'File too large', buf = ..."): its reason is
+  // what the message needs.
+  if (const std::size_t k = last.find("error message = '"); k != std::string::npos) {
+    const std::size_t from = k + 17, to = last.find('\'', from);
+    last = last.substr(0, last.find(':')) + ": " + last.substr(from, to == std::string::npos ? to : to - from);
+  }
+  std::string out = last;
   if (descs.size() > 1 && descs.front() != descs.back()) out = descs.front() + ": " + out;
+  std::replace(out.begin(), out.end(), '\n', ' ');
   return out;
 }
 

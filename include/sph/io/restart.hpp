@@ -14,6 +14,7 @@
 // checks and reads it (and then needs every field of P in the file).
 #include <hdf5.h>
 
+#include <cmath>
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -80,6 +81,15 @@ void read_restart_state(const h5::Node& root, RunState& state) {
     }
     value = h5::read_attribute_value<T>(g, name);
   });
+  // A state no run can have: refused here rather than continued from.
+  auto bad = [&](const char* member, auto value, const char* why) {
+    h5::fail(g.file, g.label(), message("attribute '", member, "' is ", value, " (", why, ")"));
+  };
+  if (state.step < 0) bad("step", state.step, "must be >= 0");
+  if (state.outputs_written < 0) bad("outputs_written", state.outputs_written, "must be >= 0");
+  if (!std::isfinite(state.time)) bad("time", state.time, "must be finite");
+  if (!(state.dt >= 0) || !std::isfinite(state.dt)) bad("dt", state.dt, "must be finite and >= 0");
+  if (!(state.dt_next >= 0) || !std::isfinite(state.dt_next)) bad("dt_next", state.dt_next, "must be finite and >= 0");
 }
 
 }  // namespace detail

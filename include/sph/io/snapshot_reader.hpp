@@ -331,6 +331,12 @@ Collisionless<S> read_collisionless(const std::filesystem::path& file) {
     h5::fail(name, "Header/NumPart_ThisFile", "must hold a non-negative count of type 1 (collisionless) particles");
   const auto n = static_cast<std::size_t>(counts[1]);
   const h5::Node g = h5::open_group(root, collisionless_group);
+  {  // check the count against the data before allocating for it
+    const h5::DatasetShape s = h5::shape_of(h5::open_dataset(g, "Coordinates"));
+    if (s.dims.empty() || s.dims[0] != n)
+      h5::fail(name, g.child("Coordinates"),
+               message("has shape ", h5::shape_text(s.dims), " but Header/NumPart_ThisFile[1] is ", n));
+  }
   c.resize(n);
   for (const FieldLayout& l : collisionless_layouts) {
     const std::string ds_name(l.dataset);

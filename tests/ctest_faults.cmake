@@ -1,0 +1,20 @@
+# Faults during `sph run` (tests/faults/faults.py, README "What survives a fault"): SIGTERM and
+# SIGINT at random moments (20 runs, each continued bit for bit from its restart), kill -9 at
+# random moments (50 runs), the file-size limit reached during a snapshot and during a restart
+# write, the output directory made read-only mid-run, a read-only directory at start. Fixed seeds:
+# a failure repeats with the command ctest prints. A few seconds each on a 200-particle Sod tube.
+if(NOT SPH_SYSTEM_PYTHON)
+  find_program(SPH_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+endif()
+if(TARGET sph_program AND SPH_SYSTEM_PYTHON)
+  set(_faults ${CMAKE_CURRENT_BINARY_DIR}/faults)
+  foreach(case IN ITEMS "signals --runs 20 --seed 18" "kill9 --runs 50 --seed 1818" "disk-full-snapshot"
+                        "disk-full-restart" "unwritable" "read-only")
+    separate_arguments(_args UNIX_COMMAND "${case}")
+    list(GET _args 0 _name)
+    add_test(NAME "faults: ${_name}"
+      COMMAND ${SPH_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/faults/faults.py $<TARGET_FILE:sph_program>
+              ${_faults}/${_name} ${_args})
+    set_tests_properties("faults: ${_name}" PROPERTIES LABELS "faults" TIMEOUT 300)
+  endforeach()
+endif()
