@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # One entry point for a fresh machine (Debian 12, as root or with sudo):
 #   scripts/bootstrap.sh run    install what is missing, build (release), run the default scene
-#   scripts/bootstrap.sh test   install what is missing, build (ci: -Werror), run the suite (ctest)
+#   scripts/bootstrap.sh test   install what is missing, build (ci: -Werror), run the suite (ctest);
+#                               then, given no arguments, build the fuzz harnesses (preset fuzz:
+#                               clang) and fuzz each for SPH_FUZZ_SECONDS (default 20; docs/fuzzing.md)
 # Idempotent: when every package is present and the build is current it installs and rebuilds
 # nothing, and prints only what the scene or the suite prints.
 set -euo pipefail
@@ -12,7 +14,8 @@ shift || true
 
 # Debian packages the build, the tests and the examples need.
 packages=(cmake ninja-build g++ libeigen3-dev libhdf5-dev catch2 libcli11-dev libnanoflann-dev libyaml-cpp-dev
-          python3 python3-venv python3-h5py python3-numpy python3-matplotlib clang-format)
+          python3 python3-venv python3-h5py python3-numpy python3-matplotlib clang-format
+          clang-14 libclang-rt-14-dev libomp-14-dev)  # fuzz and tsan presets: clang, libFuzzer, LLVM's OpenMP
 
 missing=()
 for p in "${packages[@]}"; do
@@ -53,7 +56,18 @@ case "$mode" in
     ;;
   test)
     build ci
-    exec ctest --preset ci "$@"
+    if (($#)); then
+      exec ctest --preset ci "$@"
+    fi
+    status=0
+    ctest --preset ci || status=$?
+    # The fuzz harnesses, each for a bounded time (the fuzzing itself is ctest --preset fuzz).
+    if [ ! -f build/fuzz/CMakeCache.txt ] || [ -n "${SPH_FUZZ_SECONDS:-}" ]; then
+      cmake --preset fuzz -DSPH_FUZZ_SECONDS="${SPH_FUZZ_SECONDS:-20}" >/dev/null
+    fi
+    build fuzz
+    ctest --preset fuzz || status=$?
+    exit "$status"
     ;;
   *)
     echo "usage: scripts/bootstrap.sh run|test [args...]" >&2
