@@ -4,6 +4,8 @@
 #   scripts/bootstrap.sh test   install what is missing, build (ci: -Werror), run the suite (ctest);
 #                               then, given no arguments, build the fuzz harnesses (preset fuzz:
 #                               clang) and fuzz each for SPH_FUZZ_SECONDS (default 20; docs/fuzzing.md)
+#   scripts/bootstrap.sh tsan   install clang 16 and LLVM's OpenMP, build the tsan preset (one job:
+#                               tens of CPU-minutes), run its suite (ctest --preset tsan [args])
 # Idempotent: when every package is present and the build is current it installs and rebuilds
 # nothing, and prints only what the scene or the suite prints.
 set -euo pipefail
@@ -15,7 +17,11 @@ shift || true
 # Debian packages the build, the tests and the examples need.
 packages=(cmake ninja-build g++ libeigen3-dev libhdf5-dev catch2 libcli11-dev libnanoflann-dev libyaml-cpp-dev
           python3 python3-venv python3-h5py python3-numpy python3-matplotlib clang-format
-          clang-14 libclang-rt-14-dev libomp-14-dev)  # fuzz and tsan presets: clang, libFuzzer, LLVM's OpenMP
+          clang-14 libclang-rt-14-dev)  # the fuzz preset: clang and libFuzzer
+# The tsan preset: clang 16 (clang 14 instantiates the constrained members of an explicitly
+# instantiated class template, which the engine library does) and LLVM's OpenMP with Archer.
+tsan_packages=(clang-16 libclang-rt-16-dev libomp-16-dev)
+[ "$mode" = tsan ] && packages+=("${tsan_packages[@]}")
 
 missing=()
 for p in "${packages[@]}"; do
@@ -69,8 +75,15 @@ case "$mode" in
     ctest --preset fuzz || status=$?
     exit "$status"
     ;;
+  tsan)
+    if [ ! -f build/tsan/CMakeCache.txt ]; then
+      cmake --preset tsan >/dev/null
+    fi
+    cmake --build --preset tsan -j1 >build/tsan/build.log 2>&1 || { tail -n 40 build/tsan/build.log >&2; exit 1; }
+    exec ctest --preset tsan "$@"
+    ;;
   *)
-    echo "usage: scripts/bootstrap.sh run|test [args...]" >&2
+    echo "usage: scripts/bootstrap.sh run|test|tsan [args...]" >&2
     exit 2
     ;;
 esac

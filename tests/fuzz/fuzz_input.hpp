@@ -38,13 +38,6 @@ class FuzzInput {
     std::memcpy(&d, &w, sizeof d);
     return d;
   }
-  /// An integer from a table of edge values, or any 64-bit pattern.
-  long long integer() {
-    static constexpr long long table[] = {1, 0, 2, 3, -1, 4, 7, 2147483647LL, -2147483647LL - 1, 9223372036854775807LL};
-    const unsigned k = pick(11);
-    if (k < 10) return table[k];
-    return static_cast<long long>(word());
-  }
   /// A short string of the input's bytes.
   std::string text(std::size_t max_len) {
     const std::size_t len = pick(static_cast<unsigned>(max_len + 1));

@@ -221,8 +221,9 @@ struct DatasetShape {
   std::vector<hsize_t> dims;
   H5T_class_t type_class = H5T_NO_CLASS;
   std::size_t type_size = 0;
-  bool deflate = false;     ///< stored with the gzip filter
-  bool fletcher32 = false;  ///< stored with checksums
+  bool deflate = false;      ///< stored with the gzip filter
+  bool fletcher32 = false;   ///< stored with checksums
+  hsize_t stored_bytes = 0;  ///< bytes the file holds for it (H5Dget_storage_size)
 };
 
 /// How a dataset is stored.
@@ -298,6 +299,7 @@ inline DatasetShape shape_of(const Node& ds) {
     s.deflate = s.deflate || f == H5Z_FILTER_DEFLATE;
     s.fletcher32 = s.fletcher32 || f == H5Z_FILTER_FLETCHER32;
   }
+  s.stored_bytes = H5Dget_storage_size(ds.id());
   return s;
 }
 

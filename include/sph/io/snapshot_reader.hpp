@@ -69,6 +69,20 @@ inline bool field_required(std::string_view field, bool have_mass_table, bool ha
          (field == "h" && !have_missing_h);
 }
 
+/// A dataset may declare more elements than it stores (chunks never written read as the fill
+/// value), so a file of a few kilobytes could make the reader allocate terabytes for its count.
+/// Deflate compresses at most about 1032:1 (zlib's limit), so a dataset that stores less than
+/// 1/1100 of its raw size beyond a megabyte is refused as sparse or truncated, before anything is
+/// allocated for it.
+inline void check_stored(const h5::Node& ds, const h5::DatasetShape& s) {
+  double raw = static_cast<double>(s.type_size);
+  for (hsize_t d : s.dims) raw *= static_cast<double>(d);
+  if (raw > 1100.0 * static_cast<double>(s.stored_bytes) + 1048576.0)
+    h5::fail(ds.file, ds.label(),
+             message("declares ", h5::shape_text(s.dims), " elements (", raw, " bytes) but stores ", s.stored_bytes,
+                     " bytes: a sparse or truncated dataset"));
+}
+
 /// Fields that must be positive (m, h) or non-negative (u).
 inline void check_sign(std::string_view field, const h5::Node& ds, std::size_t i, double value) {
   if ((field == "m" || field == "h") && !(value > 0))
@@ -260,10 +274,12 @@ P read_snapshot(const std::filesystem::path& file, SnapshotMeta* meta_out = null
   const h5::Node gas = have_gas ? h5::open_group(root, gas_group) : h5::Node{};
   bool compressed = false;
   if (have_gas && n > 0) {  // check the count against the data before allocating for it
-    const h5::DatasetShape s = h5::shape_of(h5::open_dataset(gas, "Coordinates"));
+    const h5::Node coordinates = h5::open_dataset(gas, "Coordinates");
+    const h5::DatasetShape s = h5::shape_of(coordinates);
     if (s.dims.empty() || s.dims[0] != n)
       h5::fail(name, gas.child("Coordinates"),
                message("has shape ", h5::shape_text(s.dims), " but Header/NumPart_ThisFile[0] is ", n));
+    detail::check_stored(coordinates, s);
     compressed = s.deflate;
   }
   P p(n);
@@ -332,10 +348,12 @@ Collisionless<S> read_collisionless(const std::filesystem::path& file) {
   const auto n = static_cast<std::size_t>(counts[1]);
   const h5::Node g = h5::open_group(root, collisionless_group);
   {  // check the count against the data before allocating for it
-    const h5::DatasetShape s = h5::shape_of(h5::open_dataset(g, "Coordinates"));
+    const h5::Node coordinates = h5::open_dataset(g, "Coordinates");
+    const h5::DatasetShape s = h5::shape_of(coordinates);
     if (s.dims.empty() || s.dims[0] != n)
       h5::fail(name, g.child("Coordinates"),
                message("has shape ", h5::shape_text(s.dims), " but Header/NumPart_ThisFile[1] is ", n));
+    detail::check_stored(coordinates, s);
   }
   c.resize(n);
   for (const FieldLayout& l : collisionless_layouts) {
