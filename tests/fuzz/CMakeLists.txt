@@ -11,6 +11,9 @@ set(_fuzz_dir ${CMAKE_CURRENT_SOURCE_DIR})
 # allocations cheap under ASan (the snapshot harness runs at tens of inputs a second).
 set(_fuzz_env "ASAN_OPTIONS=detect_leaks=1:malloc_context_size=8:quarantine_size_mb=16;UBSAN_OPTIONS=print_stacktrace=1")
 set(SPH_FUZZ_SECONDS 20 CACHE STRING "Seconds each harness fuzzes in its ctest case (preset fuzz)")
+# A fixed seed, so that the mutations CI tries are (up to the machine's speed) the same each run
+# and a failure there repeats; 0 draws one from the clock.
+set(SPH_FUZZ_SEED 18 CACHE STRING "libFuzzer -seed of the ctest cases (0: random)")
 
 # sph_fuzz_harness(name LIBS lib... [ARGS libFuzzer-flag...])
 function(sph_fuzz_harness name)
@@ -41,7 +44,8 @@ function(sph_fuzz_harness name)
     # New inputs go to the first directory (the build's), never into the source tree; a failing
     # input lands in <build>/tests/fuzz/artifacts (docs/fuzzing.md: keep it as a regression).
     add_test(NAME "fuzz: ${name}"
-      COMMAND ${target} -max_total_time=${SPH_FUZZ_SECONDS} -timeout=10 -rss_limit_mb=2048 -print_final_stats=1
+      COMMAND ${target} -max_total_time=${SPH_FUZZ_SECONDS} -seed=${SPH_FUZZ_SEED} -timeout=10 -rss_limit_mb=2048
+              -print_final_stats=1
               -artifact_prefix=${artifacts}/${name}- ${dict} ${arg_ARGS} ${work} ${corpus})
     set_tests_properties("fuzz: ${name}" PROPERTIES LABELS "fuzz" TIMEOUT 600 ENVIRONMENT "${_fuzz_env}")
     if(regressions)
