@@ -273,16 +273,20 @@ def run_user():
 def case_unwritable(s, rng):
     del rng
     user = run_user()
-    out = s.out("unwritable")
-    os.makedirs(out)
-    if user is not None:
-        os.chown(out, user, user)
-    p = s.start(s.params, "unwritable", user=user, wait_for="sod_0001.hdf5")
-    p.send_signal(signal.SIGSTOP)
-    os.chmod(out, 0o555)
-    p.send_signal(signal.SIGCONT)
-    _, err = p.communicate()
-    os.chmod(out, 0o755)
+    for attempt in range(3):
+        name = f"unwritable{attempt}"
+        out = s.out(name)
+        os.makedirs(out)
+        if user is not None:
+            os.chown(out, user, user)
+        p = s.start(s.params, name, user=user, wait_for="sod_0001.hdf5")
+        p.send_signal(signal.SIGSTOP)
+        os.chmod(out, 0o555)
+        p.send_signal(signal.SIGCONT)
+        _, err = p.communicate()
+        os.chmod(out, 0o755)
+        if p.returncode != 0:
+            break  # else it had finished before the directory changed (a loaded machine): again
     if p.returncode != 5:
         fail(f"status {p.returncode}, expected 5: {err}")
     line = one_error_line(err, r"output failed during the run: .*cannot create a file in directory.*Permission denied")
