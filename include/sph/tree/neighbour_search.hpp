@@ -280,11 +280,12 @@ void grouped_walk(const Tree& t, const char* name, typename Tree::Scalar support
   dispatch(t, q, [&](auto sym, auto periodic) {
     const std::vector<std::uint32_t>& groups = t.groups();
     const long long nl = static_cast<long long>(groups.size());
+    auto& fn = f;  // clang (16) cannot name the enclosing function's f inside the parallel region
 #pragma omp parallel
     {
       detail::GroupScratch<Tree::dim, S> sc;
       auto ctx = make();
-      auto each = [&](const NeighbourSpan<Tree::dim, S>& s) { f(ctx, s); };
+      auto each = [&](const NeighbourSpan<Tree::dim, S>& s) { fn(ctx, s); };
 #pragma omp for schedule(dynamic, 2)
       for (long long g = 0; g < nl; ++g) {
         const std::uint32_t gi = groups[static_cast<std::size_t>(g)];
