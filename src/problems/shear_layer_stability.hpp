@@ -227,9 +227,14 @@ class ShearFlowEvolution {
   }
   void rk4(double dt) {
     const std::size_t n = y_.size();
-    auto& [k1u, k1v, k1p, k2u, k2v, k2p, k3u, k3v, k3p, k4u, k4v, k4p, tu, tv, tp] = work_;
-    for (auto* w : {&k1u, &k1v, &k1p, &k2u, &k2v, &k2p, &k3u, &k3v, &k3p, &k4u, &k4v, &k4p, &tu, &tv, &tp})
-      w->resize(n);
+    // Plain references, not a structured binding: clang refuses a lambda that captures a
+    // structured binding when OpenMP is on ("not yet supported in OpenMP").
+    Work& w = work_;
+    auto &k1u = w.k1u, &k1v = w.k1v, &k1p = w.k1p, &k2u = w.k2u, &k2v = w.k2v, &k2p = w.k2p;
+    auto &k3u = w.k3u, &k3v = w.k3v, &k3p = w.k3p, &k4u = w.k4u, &k4v = w.k4v, &k4p = w.k4p;
+    auto &tu = w.tu, &tv = w.tv, &tp = w.tp;
+    for (auto* stage_buffer : {&k1u, &k1v, &k1p, &k2u, &k2v, &k2p, &k3u, &k3v, &k3p, &k4u, &k4v, &k4p, &tu, &tv, &tp})
+      stage_buffer->resize(n);
     auto stage = [&](double a, const std::vector<C>& ku, const std::vector<C>& kv, const std::vector<C>& kp) {
       for (std::size_t q = 0; q < n; ++q) {
         tu[q] = u_[q] + a * ku[q];
