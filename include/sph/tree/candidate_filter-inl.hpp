@@ -88,7 +88,7 @@ std::size_t select_candidates(const std::array<S, D>& xi, S hi, S support, S tol
   const hn::CappedTag<S, chunk_size> d;
   const hn::Rebind<std::uint32_t, decltype(d)> du;
   using V = hn::Vec<decltype(d)>;
-  const std::size_t lanes = hn::Lanes(d);
+  const std::size_t width = lanes<S>();  // the lanes of d
   const S ri = support * hi, rt = ri + tol;
   V xv[D];
   for (int a = 0; a < D; ++a) xv[a] = hn::Set(d, xi[a]);
@@ -116,7 +116,7 @@ std::size_t select_candidates(const std::array<S, D>& xi, S hi, S support, S tol
 
   // 1. cull: one vector of chunk boxes per step (the lists are padded to whole chunks).
   std::size_t nk = 0;
-  for (std::size_t k = 0; k < count; k += lanes) {
+  for (std::size_t k = 0; k < count; k += width) {
     V g2 = zero;
     for (int a = 0; a < D; ++a) {
       const V below = hn::Sub(hn::LoadU(d, lo[a] + k), xv[a]);
@@ -152,7 +152,7 @@ std::size_t select_candidates(const std::array<S, D>& xi, S hi, S support, S tol
       for (int a = 0; a < D; ++a) xp[a] = tail_x[a];
       hp = tail_h;
     }
-    for (std::size_t l = 0; l < chunk_size; l += lanes) {
+    for (std::size_t l = 0; l < chunk_size; l += width) {
       V sep[D], acc = zero;
       for (int a = 0; a < D; ++a) {
         sep[a] = hn::Sub(xv[a], hn::LoadU(d, xp[a] + l));

@@ -67,7 +67,7 @@ struct GroupScratch {
         hi[d].push_back(std::numeric_limits<S>::lowest());
         shift[d].push_back(S(0));
       }
-      reach.push_back(S(0));
+      if (!reach.empty()) reach.push_back(S(0));  // only the symmetric query fills reach
       chunk.push_back(0);
     }
     if (kept.size() < m + 16) kept.resize(2 * m + 16);
