@@ -38,7 +38,7 @@ struct GreshoFlags {
 };
 
 template <class Scene>
-int run(const HydroFlags& f, const GreshoFlags& gf) {
+int run_scene(const HydroFlags& f, const GreshoFlags& gf) {
   using S = typename Scene::Scalar;
   const auto wall0 = std::chrono::steady_clock::now();
   const double t_end = f.t_end.value_or(1.0);
@@ -192,7 +192,7 @@ int main(int argc, char** argv) {
   try {
     return with_kernel(f, [&]<template <int, class> class K>(KernelTag<K>) {
       using Scene = programs::ProgramScene<2, K>;
-      return run<Scene>(f, gf);
+      return run_scene<Scene>(f, gf);
     });
   } catch (const InstabilityError& e) {
     std::fprintf(stderr, "%s: unstable: %s\n", program.c_str(), e.what());

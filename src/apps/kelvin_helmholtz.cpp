@@ -47,7 +47,7 @@ struct KhFlags {
 };
 
 template <class Scene>
-int run(const HydroFlags& f, const KhFlags& kf) {
+int run_scene(const HydroFlags& f, const KhFlags& kf) {
   using S = typename Scene::Scalar;
   const auto wall0 = std::chrono::steady_clock::now();
   const double t_end = f.t_end.value_or(1.5);
@@ -198,7 +198,7 @@ int main(int argc, char** argv) {
   try {
     return with_kernel(f, [&]<template <int, class> class K>(KernelTag<K>) {
       using Scene = programs::ProgramScene<2, K>;
-      return run<Scene>(f, kf);
+      return run_scene<Scene>(f, kf);
     });
   } catch (const InstabilityError& e) {
     std::fprintf(stderr, "%s: unstable: %s\n", program.c_str(), e.what());

@@ -74,7 +74,7 @@ VecArray<D, S> positions(const Box<D, S>& box, const SedovFlags& sf) {
 }
 
 template <class Scene>
-int run(const HydroFlags& f, const SedovFlags& sf) {
+int run_scene(const HydroFlags& f, const SedovFlags& sf) {
   constexpr int D = Scene::dim;
   using S = typename Scene::Scalar;
   const auto wall0 = std::chrono::steady_clock::now();
@@ -200,7 +200,7 @@ int run_dim(const HydroFlags& f, const SedovFlags& sf) {
   // the cold ambient gas of the blast does within a few steps.
   return with_kernel(f, [&]<template <int, class> class K>(KernelTag<K>) {
     using Scene = programs::ProgramScene<D, K>;
-    return run<Scene>(f, sf);
+    return run_scene<Scene>(f, sf);
   });
 }
 

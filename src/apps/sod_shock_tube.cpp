@@ -130,7 +130,7 @@ void write_exact_csv(const std::filesystem::path& file, const analytic::ExactRie
 }
 
 template <class Scene>
-int run(const HydroFlags& f, const TubeFlags& tf, Parameters<Scene> prm) {
+int run_scene(const HydroFlags& f, const TubeFlags& tf, Parameters<Scene> prm) {
   constexpr int D = Scene::dim;
   const auto wall0 = std::chrono::steady_clock::now();
   const double t_end = *f.t_end;
@@ -237,7 +237,7 @@ int run_dim(const HydroFlags& f, const TubeFlags& tf) {
     const auto d = Def::parameters(f.gamma);  // the tuned viscosity and switch constants
     prm.force.viscosity = d.force.viscosity;
     prm.switches = d.switches;
-    return run<Scene>(f, tf, prm);
+    return run_scene<Scene>(f, tf, prm);
   });
 }
 
