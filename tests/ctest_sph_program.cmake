@@ -26,6 +26,45 @@ if(TARGET sph_program AND TARGET sod_shock_tube AND TARGET sedov_blast AND SPH_S
             ${_d}/run/sod_0002.hdf5 ${_d}/example/snapshot_0002.hdf5)
   set_tests_properties("sph: run reproduces sod_shock_tube exactly" PROPERTIES
     FIXTURES_REQUIRED "sph_run;sph_example" LABELS "physics")
+  # The same initial conditions in other units (SWIFT's Units group) and split over three files
+  # (GADGET's layout, named by their base as GADGET's InitCondFile is): the run converts and joins
+  # them, and ends bit for bit where the run on sod.hdf5 ended (the unit ratios are powers of two).
+  set(_rewrite "${SPH_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/sph_program/rewrite_ic.py")
+  file(READ ${PROJECT_SOURCE_DIR}/examples/sod_shock_tube/params.yml _sod)
+  foreach(kind IN ITEMS units split)
+    if(kind STREQUAL "units")
+      set(_make "${_rewrite} units sod.hdf5 sod_units.hdf5")
+      set(_ic sod_units.hdf5)
+    else()
+      set(_make "${_rewrite} split sod.hdf5 sod_split 3")
+      set(_ic sod_split)
+    endif()
+    string(REPLACE "file_name: sod.hdf5" "file_name: ${_ic}" _p "${_sod}")
+    file(WRITE ${_d}/sod_${kind}.yml "${_p}")
+    add_test(NAME "sph: run on the IC ${kind} reproduces the run exactly"
+      COMMAND sh -c "${_make} && ${_sph} run sod_${kind}.yml --out run_${kind} >/dev/null && ${SPH_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/sph_program/same_snapshot.py run_${kind}/sod_0002.hdf5 run/sod_0002.hdf5"
+      WORKING_DIRECTORY ${_d})
+    set_tests_properties("sph: run on the IC ${kind} reproduces the run exactly" PROPERTIES
+      FIXTURES_REQUIRED "sph_ic;sph_run" LABELS "physics")
+  endforeach()
+  # Statistics:time_first: after the initial line, one line at the first step that reaches each
+  # of 0.005 + k 0.01 (the steps are shorter than 0.01), then the final line at t = 0.2.
+  string(REPLACE "Statistics:\n  delta_time: 0.01" "Statistics:\n  time_first: 0.005\n  delta_time: 0.01" _p "${_sod}")
+  file(WRITE ${_d}/sod_stats_first.yml "${_p}")
+  add_test(NAME "sph: Statistics time_first and delta_time"
+    COMMAND sh -c "${_sph} run sod_stats_first.yml --out run_stats_first >/dev/null && ${SPH_SYSTEM_PYTHON} -c \"import numpy as np; t = np.loadtxt('run_stats_first/statistics.txt')[1:-1, 0]; k = np.floor((t - 0.005) / 0.01); assert len(t) == 20 and t[0] >= 0.005 and (k == np.arange(20)).all(), t; print('ok: 20 lines at 0.005 + k 0.01')\""
+    WORKING_DIRECTORY ${_d})
+  set_tests_properties("sph: Statistics time_first and delta_time" PROPERTIES FIXTURES_REQUIRED sph_ic LABELS "unit")
+  # A set with a file missing, and one whose NumPart_Total disagrees with its files.
+  add_test(NAME "sph: error: a file of a split IC missing"
+    COMMAND sh -c "${_rewrite} split sod.hdf5 gone 3 && rm gone.1.hdf5 && sed 's/file_name: sod.hdf5/file_name: gone.0.hdf5/' ${PROJECT_SOURCE_DIR}/examples/sod_shock_tube/params.yml > gone.yml && sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_expect.sh 2 \"'gone.1.hdf5': no such file\" ${_sph} run gone.yml --out errors/gone"
+    WORKING_DIRECTORY ${_d})
+  add_test(NAME "sph: error: a split IC with a wrong NumPart_Total"
+    COMMAND sh -c "${_rewrite} split sod.hdf5 miscount 2 && ${SPH_SYSTEM_PYTHON} -c \"import h5py; h=h5py.File('miscount.0.hdf5','r+')['Header'].attrs; t=h['NumPart_Total']; t[0]+=1; h['NumPart_Total']=t\" && sed 's/file_name: sod.hdf5/file_name: miscount.0.hdf5/' ${PROJECT_SOURCE_DIR}/examples/sod_shock_tube/params.yml > miscount.yml && sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_expect.sh 2 \"Header/NumPart_Total: says 579 gas particles, but the 2 files hold 578\" ${_sph} run miscount.yml --out errors/miscount"
+    WORKING_DIRECTORY ${_d})
+  set_tests_properties("sph: error: a file of a split IC missing" "sph: error: a split IC with a wrong NumPart_Total"
+    PROPERTIES FIXTURES_REQUIRED sph_ic LABELS "unit")
+
   # The 2-D scenes: `sph ic` + `sph run examples/<program>/params.yml` (its end time shortened)
   # against the program at the same size, bit for bit.
   function(sph_reproduces program ic n t_end t_default)

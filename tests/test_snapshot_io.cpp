@@ -13,6 +13,7 @@
 
 #include "io_test_support.hpp"
 #include "sph/io/snapshot.hpp"
+#include "sph/io/unit_conversion.hpp"
 #include "sph/kernels.hpp"
 
 namespace test_snapshot_io {
@@ -257,6 +258,52 @@ TEST_CASE("GADGET-style initial conditions are read, with h in the engine's conv
   // A SWIFT initial-condition file states h in SWIFT's convention (support = gamma_K h).
   const P q = sph::io::read_snapshot<P>(file, nullptr, nullptr, {.kernel_support = 2, .file_kernel_gamma = 1.825742});
   for (int i = 0; i < n; ++i) CHECK(q.h[i] == Approx(1.825742 * 0.125 * (1 + i % 4) / 2).epsilon(1e-7));
+}
+
+// Unit conversion (io/unit_conversion.hpp) against known values: a kpc, a km/s and a solar mass
+// in cgs. A velocity unit of kpc / (kpc / (km/s)) is exactly 1 km/s = 1e5 cm/s, and a density of
+// 1 M_sun / pc^3 is 6.770e-23 g/cm^3 (Binney & Tremaine 2008, appendix A).
+TEST_CASE("unit conversion of a store: km/s, M_sun/kpc^3 and what has no unit", "[io]") {
+  const double kpc = 3.0857e21, msun = 1.989e33;
+  const sph::io::Units galactic{.mass = msun, .length = kpc, .time = kpc / 1e5}, cgs{};
+  CHECK(sph::io::unit_factor({.L = 1, .t = -1}, galactic, cgs) == Approx(1e5).epsilon(1e-12));
+  CHECK(sph::io::unit_factor({.L = 2, .t = -2}, galactic, cgs) == Approx(1e10).epsilon(1e-12));
+  CHECK(sph::io::unit_factor({.M = 1, .L = -3}, galactic, cgs) == Approx(6.770e-32).epsilon(2e-3));
+  CHECK(sph::io::unit_factor({.M = 1, .L = -3}, cgs, galactic) *
+            sph::io::unit_factor({.M = 1, .L = -3}, galactic, cgs) ==
+        Approx(1.0).epsilon(1e-14));
+
+  using P = sph::Particles<3, double, everything>;
+  P p(2);
+  for (int i = 0; i < 2; ++i) {
+    p.x.col(i) << 1.0 + i, 2.0, 3.0;
+    p.v.col(i) << 0.5, -0.5, 0.0;
+    p.m[i] = 2.0;
+    p.h[i] = 0.25;
+    p.u[i] = 4.0;
+    p.omega[i] = 1.5;
+    p.alpha[i] = 0.3;
+    p.id[i] = 10 + i;
+  }
+  P q = p;
+  sph::io::convert_units(q, galactic, cgs);
+  for (int i = 0; i < 2; ++i) {
+    CHECK(q.x(0, i) == Approx((1.0 + i) * kpc).epsilon(1e-14));
+    CHECK(q.v(1, i) == Approx(-0.5e5).epsilon(1e-14));
+    CHECK(q.m[i] == Approx(2.0 * msun).epsilon(1e-14));
+    CHECK(q.h[i] == Approx(0.25 * kpc).epsilon(1e-14));
+    CHECK(q.u[i] == Approx(4.0e10).epsilon(1e-14));
+    CHECK(q.omega[i] == p.omega[i]);  // dimensionless: untouched
+    CHECK(q.alpha[i] == p.alpha[i]);
+    CHECK(q.id[i] == p.id[i]);
+  }
+  sph::io::SnapshotMeta meta;
+  meta.box_hi = {1, 2, 4};
+  meta.time = 3;
+  sph::io::convert_units(meta, galactic, cgs);
+  CHECK(meta.box_hi[2] == Approx(4 * kpc).epsilon(1e-14));
+  CHECK(meta.time == Approx(3 * kpc / 1e5).epsilon(1e-14));
+  CHECK(meta.units == cgs);
 }
 
 }  // namespace test_snapshot_io

@@ -42,6 +42,7 @@
 #include "sph/io/hdf5_data.hpp"
 #include "sph/io/snapshot_reader.hpp"
 #include "sph/io/snapshot_writer.hpp"
+#include "sph/io/unit_conversion.hpp"
 
 namespace {
 
@@ -118,14 +119,16 @@ std::vector<double> output_times(const params::RunConfig& c) {
 template <class Scene>
 class Statistics {
  public:
-  Statistics(const fs::path& file, double delta, bool append) : file_(file), delta_(delta) {
+  /// Lines at first + k delta (k = 0, 1, ...; every step when delta = 0), and at the start and end.
+  Statistics(const fs::path& file, double first, double delta, bool append)
+      : file_(file), first_(first), delta_(delta), next_(first) {
     out_.open(file, append ? std::ios::app : std::ios::trunc);
     if (!out_) throw InputError(message("cannot write '", file.string(), "'"));
     if (!append)
       out_ << "# time step active_particles kinetic_energy internal_energy potential_energy total_energy "
               "momentum_x momentum_y momentum_z angular_momentum_x angular_momentum_y angular_momentum_z mass\n";
   }
-  /// A line when the time has reached the next multiple of delta (every step when delta = 0).
+  /// A line when the time has reached the next output time (every step when delta = 0).
   void maybe_write(const Simulation<Scene>& sim, bool force = false) {
     const double t = sim.state().time;
     if (!force && delta_ > 0 && t < next_) return;
@@ -138,17 +141,17 @@ class Statistics {
                   c.angular_momentum[2], c.mass);
     out_ << b << std::flush;
     if (!out_) throw InputError(message("cannot write '", file_.string(), "' (disk full?)"));
-    if (delta_ > 0)
-      while (next_ <= t) next_ += delta_;
+    if (delta_ > 0 && t >= next_) start_after(t);
   }
+  /// The next output time after t.
   void start_after(double t) {
-    if (delta_ > 0) next_ = (std::floor(t / delta_) + 1) * delta_;
+    if (delta_ > 0 && t >= first_) next_ = first_ + (std::floor((t - first_) / delta_) + 1) * delta_;
   }
 
  private:
   fs::path file_;
   std::ofstream out_;
-  double delta_, next_ = 0;
+  double first_, delta_, next_;
 };
 
 template <class Scene>
@@ -180,10 +183,11 @@ int run_scene(const params::RunConfig& c, const RunFlags& f) {
     ro.missing_h = first_guess_h(read_header(c.file_name), c.file_name, D, c.eta);
     io::SnapshotMeta meta;
     P p = io::read_snapshot<P>(c.file_name, &meta, nullptr, ro);
-    if (!(meta.units == io::Units{}) && !(meta.units == internal_units(c)))
-      throw InputError(message("'", c.file_name,
-                               "': its Units differ from InternalUnitSystem, and converting them is not supported "
-                               "yet: write the file in the internal units"));
+    if (meta.units_given) {  // into InternalUnitSystem (io/unit_conversion.hpp); a file without Units is in it
+      const io::Units from = meta.units;
+      io::convert_units(p, from, internal_units(c));
+      io::convert_units(meta, from, internal_units(c));
+    }
     for (std::size_t i = 0; i < p.size(); ++i) p.h[i] *= S(c.smoothing_length_scaling);
     Box<D, S> box = io::box_of<D, S>(meta);
     box.periodic.fill(c.periodic);
@@ -206,7 +210,8 @@ int run_scene(const params::RunConfig& c, const RunFlags& f) {
               sim->state().time, c.time_end);
   const double E0 = conserved(sim->particles()).total_energy();
 
-  Statistics<Scene> stats(out / "statistics.txt", c.statistics_delta_time, !f.restart.empty());
+  Statistics<Scene> stats(out / "statistics.txt", c.statistics_time_first, c.statistics_delta_time,
+                          !f.restart.empty());
   if (f.restart.empty()) stats.maybe_write(*sim, true);
   stats.start_after(sim->state().time);
 
@@ -428,6 +433,7 @@ int cmd_info(int argc, char** argv) {
     const FileHeader h = read_header(file);
     std::printf("file: %s\n", file.c_str());
     std::printf("dimension: %d\n", h.dimension);
+    if (h.files > 1) std::printf("files: %lld (the counts are of the whole set)\n", h.files);
     const char* kinds[] = {"gas", "dark matter", "type 2", "type 3", "stars", "black holes"};
     for (std::size_t t = 0; t < h.counts.size(); ++t)
       if (h.counts[t] > 0) std::printf("PartType%zu (%s): %lld particles\n", t, t < 6 ? kinds[t] : "?", h.counts[t]);

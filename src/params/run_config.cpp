@@ -43,6 +43,8 @@ Schema make_schema() {
   key("Snapshots", "compression", K::integer, false, "0", "gzip level 1..9 of the particle datasets; 0: none");
   key("Statistics", "delta_time", K::number, false, nullptr,
       "time between lines of statistics.txt (default: every step)");
+  key("Statistics", "time_first", K::number, false, "0",
+      "time of the first line after the initial one; then every delta_time");
   key("SPH", "resolution_eta", K::number, false, "1.2", "h = eta (m / rho)^(1/D)");
   key("SPH", "CFL_condition", K::number, false, "0.3", "Courant factor in (0, 1]");
   key("SPH", "viscosity_alpha", K::number, false, "1", "Monaghan (1992) alpha (the largest alpha with a switch)");
@@ -58,7 +60,7 @@ Schema make_schema() {
         "UnitMass_in_cgs", "UnitLength_in_cgs", "UnitVelocity_in_cgs", "UnitCurrent_in_cgs", "UnitTemp_in_cgs",
         "invoke_stf", "invoke_fof", "invoke_ps", "distributed", "lustre_OST_count", "run_on_dump", "dump_command"}},
       {"Statistics",
-       {"time_first", "scale_factor_first", "energy_file_name", "timestep_file_name", "output_list_on", "output_list"}},
+       {"scale_factor_first", "energy_file_name", "timestep_file_name", "output_list_on", "output_list"}},
       {"SPH",
        {"h_max", "h_min", "h_tolerance", "max_volume_change", "max_ghost_iterations", "minimal_temperature",
         "H_mass_fraction", "H_ionization_temperature", "initial_temperature", "use_mass_weighted_num_ngb",
@@ -139,6 +141,7 @@ RunConfig from(const ParameterFile& pf) {
           message("must be a gzip level 0..9 (0: none), got ", c.compression));
   c.statistics_delta_time = pf.given("Statistics", "delta_time") ? pf.number("Statistics", "delta_time") : 0;
   require(c.statistics_delta_time >= 0, pf, "Statistics", "delta_time", "must be >= 0");
+  c.statistics_time_first = pf.number("Statistics", "time_first");
 
   c.eta = pf.number("SPH", "resolution_eta");
   require(c.eta > 0, pf, "SPH", "resolution_eta", "must be > 0");

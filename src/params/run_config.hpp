@@ -34,6 +34,7 @@ struct RunConfig {
   int compression = 0;  ///< gzip level 1..9 of the snapshots' particle datasets; 0: none
   // Statistics
   double statistics_delta_time = 0;
+  double statistics_time_first = 0;  ///< lines at time_first + k delta_time (SWIFT's Statistics:time_first)
   // InitialConditions
   std::string file_name;
   bool periodic = false;

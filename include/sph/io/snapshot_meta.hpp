@@ -66,6 +66,7 @@ struct SnapshotMeta {
   // ---- filled by the reader --------------------------------------------------------------
   int dimension = 0;                        ///< Header/Dimension (3 when absent: GADGET)
   std::array<std::uint64_t, 7> num_part{};  ///< Header/NumPart_ThisFile (types 1..6 are not read)
+  bool units_given = false;                 ///< the file has a Units (or InternalCodeUnits) group
   std::string code;                         ///< Header/Code ("SWIFT" for ours)
   std::string engine;                       ///< SPH/Engine ("" for a file not written by this engine)
   std::string engine_version;               ///< SPH/Engine version

@@ -6,6 +6,11 @@
 // Masses dataset). Only gas particles (type 0) are read; other types are counted in
 // SnapshotMeta::num_part and otherwise ignored.
 //
+// A snapshot split over N files (Header/NumFilesPerSnapshot = N > 1, GADGET's multi-file layout)
+// is read whole: the files are BASE.0.hdf5 ... BASE.(N-1).hdf5, any one of them may be named, or
+// BASE itself (GADGET's InitCondFile) or BASE.hdf5 when no such file exists; their particles are
+// concatenated in file order and their counts checked against Header/NumPart_Total.
+//
 // Every problem is an InputError naming the file and the object: missing file, not HDF5,
 // truncated or corrupt, missing group or dataset, wrong shape or type, a dimension that is not
 // the scene's, a non-finite value (naming the particle), a non-positive mass or smoothing length.
@@ -20,12 +25,15 @@
 #include <hdf5.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
+#include <regex>
 #include <string>
 #include <string_view>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "sph/core/errors.hpp"
@@ -147,6 +155,13 @@ inline void read_units(const h5::Node& g, Units& u) {
   u.time = h5::read_attribute_value<double>(g, "Unit time in cgs (U_t)");
   u.current = h5::read_attribute_value<double>(g, "Unit current in cgs (U_I)");
   u.temperature = h5::read_attribute_value<double>(g, "Unit temperature in cgs (U_T)");
+  for (auto [value, attribute] : {std::pair{u.mass, "Unit mass in cgs (U_M)"},
+                                  {u.length, "Unit length in cgs (U_L)"},
+                                  {u.time, "Unit time in cgs (U_t)"},
+                                  {u.current, "Unit current in cgs (U_I)"},
+                                  {u.temperature, "Unit temperature in cgs (U_T)"}})
+    if (!(value > 0) || !std::isfinite(value))
+      h5::fail(g.file, g.label(), message("attribute '", attribute, "' is ", value, " (a unit must be > 0)"));
 }
 
 template <class P>
@@ -163,8 +178,12 @@ void read_meta(const h5::Node& root, const h5::Node& header, SnapshotMeta& meta,
     meta.box_lo[d] = 0;
     if (!box.empty()) meta.box_hi[d] = box.size() == 1 ? box[0] : box[std::min<std::size_t>(d, box.size() - 1)];
   }
+  meta.units_given = false;
   for (const char* g : {"InternalCodeUnits", "Units"})
-    if (h5::has_link(root, g)) read_units(h5::open_group(root, g), meta.units);
+    if (h5::has_link(root, g)) {
+      read_units(h5::open_group(root, g), meta.units);
+      meta.units_given = true;
+    }
   meta.params.clear();
   if (h5::has_link(root, "Parameters")) {
     const h5::Node g = h5::open_group(root, "Parameters");
@@ -207,13 +226,19 @@ void read_meta(const h5::Node& root, const h5::Node& header, SnapshotMeta& meta,
 
 }  // namespace detail
 
-/// Read the gas particles of `file` into a store of kind P (= Particles<D, S, F>). With
-/// `meta_out`, also the file's description; with `state_out`, the integrator state of the
-/// restart group (the file must have one, written by a store of the same kind, and must hold
-/// every field of P). InputError naming the file and the dataset for anything wrong.
+namespace detail {
+
+/// What one file of a snapshot says beyond its particles.
+struct FileRead {
+  long long files = 1;       ///< Header/NumFilesPerSnapshot (1 when absent)
+  bool ids = false;          ///< the file holds ParticleIDs
+  long long total_gas = -1;  ///< Header/NumPart_Total[0] (with NumPart_Total_HighWord); -1 when absent
+};
+
+/// The gas particles of one file (read_snapshot below, which joins the files of a set).
 template <class P>
-P read_snapshot(const std::filesystem::path& file, SnapshotMeta* meta_out = nullptr, RunState* state_out = nullptr,
-                const ReadOptions& opt = {}) {
+P read_file(const std::filesystem::path& file, SnapshotMeta* meta_out, RunState* state_out, const ReadOptions& opt,
+            FileRead& said) {
   constexpr int D = P::dim;
   using S = typename P::Scalar;
   namespace fs = std::filesystem;
@@ -235,10 +260,21 @@ P read_snapshot(const std::filesystem::path& file, SnapshotMeta* meta_out = null
   const int dim = h5::has_attribute(header, "Dimension") ? h5::read_attribute_value<int>(header, "Dimension") : 3;
   if (dim != D) h5::fail(name, "Header/Dimension", message("the file is ", dim, "-D but the scene is ", D, "-D"));
   if (h5::has_attribute(header, "NumFilesPerSnapshot")) {
-    const long long nfiles = h5::read_attribute_value<long long>(header, "NumFilesPerSnapshot");
-    if (nfiles != 1)
-      h5::fail(name, "Header/NumFilesPerSnapshot",
-               message("is ", nfiles, ": snapshots split over several files are not supported"));
+    said.files = h5::read_attribute_value<long long>(header, "NumFilesPerSnapshot");
+    if (said.files < 1 || said.files > 1000000)
+      h5::fail(name, "Header/NumFilesPerSnapshot", message("is ", said.files, " (must be 1 to 1000000)"));
+  }
+  if (h5::has_attribute(header, "NumPart_Total")) {
+    const std::vector<long long> total = h5::read_numeric_attribute<long long>(header, "NumPart_Total");
+    std::vector<long long> high;
+    if (h5::has_attribute(header, "NumPart_Total_HighWord"))
+      high = h5::read_numeric_attribute<long long>(header, "NumPart_Total_HighWord");
+    if (!total.empty()) {
+      const long long hw = high.empty() ? 0 : high[0];
+      if (total[0] < 0 || hw < 0 || hw >= (1LL << 30))
+        h5::fail(name, "Header/NumPart_Total", message("gas count ", total[0], " (high word ", hw, ")"));
+      said.total_gas = total[0] + (hw << 32);
+    }
   }
   const std::vector<long long> counts = h5::read_numeric_attribute<long long>(header, "NumPart_ThisFile");
   if (counts.empty() || counts[0] < 0)
@@ -300,6 +336,7 @@ P read_snapshot(const std::filesystem::path& file, SnapshotMeta* meta_out = null
       }
       const h5::Node ds = h5::open_dataset(gas, ds_name);
       h_in_file = h_in_file || field == "h";
+      said.ids = said.ids || field == "id";
       using T = std::decay_t<decltype(fld)>;
       if constexpr (std::is_same_v<T, typename P::Vectors>) {
         detail::read_vectors<D, S>(ds, fld, n);
@@ -324,6 +361,86 @@ P read_snapshot(const std::filesystem::path& file, SnapshotMeta* meta_out = null
   }
   p.validate(message("'", name, "'"));
   return p;
+}
+
+/// BASE and K of a file named BASE.K.hdf5; K = -1 when the name is not of that form.
+inline std::pair<std::string, long long> set_member_name(const std::filesystem::path& file) {
+  static const std::regex form(R"(^(.*)\.([0-9]{1,7})\.hdf5$)");
+  std::smatch m;
+  const std::string s = file.string();
+  if (!std::regex_match(s, m, form)) return {s, -1};
+  return {m[1].str(), std::stoll(m[2].str())};
+}
+
+}  // namespace detail
+
+/// The file to open for `given`: itself when it exists, else the first file of a set named by
+/// its base (GADGET's InitCondFile "ics" for ics.0.hdf5 ..., or "ics.hdf5" for the same).
+inline std::filesystem::path first_file_of_set(const std::filesystem::path& given) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::exists(given, ec)) return given;
+  std::string base = given.string();
+  for (const std::string& candidate :
+       {base + ".0.hdf5",
+        base.size() > 5 && base.ends_with(".hdf5") ? base.substr(0, base.size() - 5) + ".0.hdf5" : std::string()})
+    if (!candidate.empty() && fs::exists(candidate, ec)) return candidate;
+  return given;
+}
+
+/// Read the gas particles of `file` into a store of kind P (= Particles<D, S, F>): of every file
+/// of its set when it is one of several (top of this file). With `meta_out`, also the file's
+/// description (for a set: the first file's, with the counts of all); with `state_out`, the
+/// integrator state of the restart group (the file must have one, written by a store of the same
+/// kind, and must hold every field of P; a restart is never split). InputError naming the file
+/// and the dataset for anything wrong.
+template <class P>
+P read_snapshot(const std::filesystem::path& given, SnapshotMeta* meta_out = nullptr, RunState* state_out = nullptr,
+                const ReadOptions& opt = {}) {
+  const std::filesystem::path file = first_file_of_set(given);
+  detail::FileRead said;
+  SnapshotMeta given_meta;
+  P p = detail::read_file<P>(file, &given_meta, state_out, opt, said);
+  if (said.files == 1) {
+    if (meta_out) *meta_out = std::move(given_meta);
+    return p;
+  }
+  const std::string name = file.string();
+  if (state_out)
+    h5::fail(name, "Header/NumFilesPerSnapshot", message("is ", said.files, ": a restart file is never split"));
+  const auto [base, part] = detail::set_member_name(file);
+  if (part < 0 || part >= said.files)
+    h5::fail(name, "Header/NumFilesPerSnapshot",
+             message("is ", said.files, ", but the file's name is not BASE.K.hdf5 with 0 <= K < ", said.files,
+                     ", so the other files of its set are unknown"));
+  const long long files = said.files, total = said.total_gas;
+  P all(0);
+  SnapshotMeta first;
+  decltype(first.num_part) counts{};
+  bool ids = true;
+  for (long long k = 0; k < files; ++k) {
+    const std::string member = message(base, ".", k, ".hdf5");
+    SnapshotMeta mk;
+    detail::FileRead sk;
+    const P pk = k == part ? std::move(p) : detail::read_file<P>(member, &mk, nullptr, opt, sk);
+    if (k == part) sk = said, mk = given_meta;
+    if (sk.files != files)
+      h5::fail(member, "Header/NumFilesPerSnapshot", message("is ", sk.files, " but '", name, "' says ", files));
+    if (k == 0) first = mk;
+    for (std::size_t t = 0; t < counts.size(); ++t) counts[t] += mk.num_part[t];
+    ids = ids && sk.ids;
+    all.append(pk);
+  }
+  if (total >= 0 && static_cast<std::uint64_t>(total) != all.size())
+    h5::fail(name, "Header/NumPart_Total",
+             message("says ", total, " gas particles, but the ", files, " files hold ", all.size()));
+  if (!ids)  // ids default to the index within each file: number the whole set instead
+    for (std::size_t i = 0; i < all.size(); ++i) all.id[i] = static_cast<long long>(i);
+  if (meta_out) {
+    *meta_out = first;
+    meta_out->num_part = counts;
+  }
+  return all;
 }
 
 /// The collisionless particles (group PartType1, self-gravity) of a snapshot `file`: none when

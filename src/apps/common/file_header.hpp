@@ -14,16 +14,20 @@
 
 #include "sph/core/errors.hpp"
 #include "sph/io/hdf5_data.hpp"
+#include "sph/io/snapshot_reader.hpp"
 
 namespace sph::examples {
 
 struct FileHeader {
   int dimension = 3;
-  std::vector<long long> counts;  ///< NumPart_ThisFile
+  std::vector<long long> counts;  ///< NumPart_ThisFile; of the whole set (NumPart_Total) for a split snapshot
   std::vector<double> box;        ///< BoxSize
+  long long files = 1;            ///< NumFilesPerSnapshot
 };
 
-inline FileHeader read_header(const std::filesystem::path& file) {
+/// The header of `given`, or of the first file of its set (io::first_file_of_set).
+inline FileHeader read_header(const std::filesystem::path& given) {
+  const std::filesystem::path file = io::first_file_of_set(given);
   const std::string name = file.string();
   std::error_code ec;
   if (!std::filesystem::is_regular_file(file, ec)) throw InputError(message("'", name, "': no such file"));
@@ -38,6 +42,16 @@ inline FileHeader read_header(const std::filesystem::path& file) {
   if (io::h5::has_attribute(header, "NumPart_ThisFile"))
     h.counts = io::h5::read_numeric_attribute<long long>(header, "NumPart_ThisFile");
   if (io::h5::has_attribute(header, "BoxSize")) h.box = io::h5::read_numeric_attribute<double>(header, "BoxSize");
+  if (io::h5::has_attribute(header, "NumFilesPerSnapshot"))
+    h.files = io::h5::read_attribute_value<long long>(header, "NumFilesPerSnapshot");
+  if (h.files > 1 && io::h5::has_attribute(header, "NumPart_Total")) {  // GADGET: the low 32 bits, then HighWord
+    h.counts = io::h5::read_numeric_attribute<long long>(header, "NumPart_Total");
+    if (io::h5::has_attribute(header, "NumPart_Total_HighWord")) {
+      const auto high = io::h5::read_numeric_attribute<long long>(header, "NumPart_Total_HighWord");
+      for (std::size_t t = 0; t < h.counts.size() && t < high.size(); ++t)
+        if (high[t] > 0 && high[t] < (1LL << 30)) h.counts[t] += high[t] << 32;
+    }
+  }
   return h;
 }
 
