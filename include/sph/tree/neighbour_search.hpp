@@ -357,6 +357,10 @@ NeighbourLists<Tree::dim, typename Tree::Scalar> neighbour_lists(const Tree& t, 
   };
   std::vector<Part> parts(nch);
   dispatch(t, q, [&](auto sym, auto periodic) {
+    // Locals of this lambda, not of the function, for the lambda inside the parallel region:
+    // clang refuses the latter ("reference to local variable declared in enclosing function").
+    const bool rij_too = with_rij;
+    std::vector<std::size_t>& offsets = out.offsets;
 #pragma omp parallel
     {
       detail::GroupScratch<D, S> sc;
@@ -370,10 +374,10 @@ NeighbourLists<Tree::dim, typename Tree::Scalar> neighbour_lists(const Tree& t, 
             for (std::size_t k = 0; k < s.count; ++k) {
               part.j.push_back(s.j[k]);
               part.r2.push_back(s.r2[k]);
-              if (with_rij)
+              if (rij_too)
                 for (int d = 0; d < D; ++d) part.rij.push_back(s.rij[d][k]);
             }
-            out.offsets[s.i + 1] += s.count;
+            offsets[s.i + 1] += s.count;
           });
       }
     }
