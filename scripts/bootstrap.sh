@@ -3,7 +3,7 @@
 #   scripts/bootstrap.sh run    install what is missing, build (release), run the default scene
 #   scripts/bootstrap.sh test   install what is missing, build (ci: -Werror), run the suite (ctest);
 #                               then, given no arguments, build the fuzz harnesses (preset fuzz:
-#                               clang) and fuzz each for SPH_FUZZ_SECONDS (default 20; docs/fuzzing.md)
+#                               clang) and fuzz each for SPH_FUZZ_SECONDS (default 60; docs/fuzzing.md)
 #   scripts/bootstrap.sh tsan   install clang 16 and LLVM's OpenMP, build the tsan preset (one job:
 #                               tens of CPU-minutes), run its suite (ctest --preset tsan [args])
 # Idempotent: when every package is present and the build is current it installs and rebuilds
@@ -69,7 +69,7 @@ case "$mode" in
     ctest --preset ci || status=$?
     # The fuzz harnesses, each for a bounded time (the fuzzing itself is ctest --preset fuzz).
     if [ ! -f build/fuzz/CMakeCache.txt ] || [ -n "${SPH_FUZZ_SECONDS:-}" ]; then
-      cmake --preset fuzz -DSPH_FUZZ_SECONDS="${SPH_FUZZ_SECONDS:-20}" >/dev/null
+      cmake --preset fuzz -DSPH_FUZZ_SECONDS="${SPH_FUZZ_SECONDS:-60}" >/dev/null
     fi
     build fuzz
     ctest --preset fuzz || status=$?

@@ -10,7 +10,7 @@ set(_fuzz_dir ${CMAKE_CURRENT_SOURCE_DIR})
 # Leaks are failures; a short allocation history and a small quarantine keep HDF5's many
 # allocations cheap under ASan (the snapshot harness runs at tens of inputs a second).
 set(_fuzz_env "ASAN_OPTIONS=detect_leaks=1:malloc_context_size=8:quarantine_size_mb=16;UBSAN_OPTIONS=print_stacktrace=1")
-set(SPH_FUZZ_SECONDS 20 CACHE STRING "Seconds each harness fuzzes in its ctest case (preset fuzz)")
+set(SPH_FUZZ_SECONDS 60 CACHE STRING "Seconds each harness fuzzes in its ctest case (preset fuzz)")
 # A fixed seed, so that the mutations CI tries are (up to the machine's speed) the same each run
 # and a failure there repeats; 0 draws one from the clock.
 set(SPH_FUZZ_SEED 18 CACHE STRING "libFuzzer -seed of the ctest cases (0: random)")
