@@ -18,3 +18,16 @@ if(TARGET sph_program AND SPH_SYSTEM_PYTHON)
     set_tests_properties("faults: ${_name}" PROPERTIES LABELS "faults" TIMEOUT 300)
   endforeach()
 endif()
+
+# A run with snapshots on a schedule (tests/faults/long_run.py): resident memory flat from the
+# first half of the run to the second (within 1 % plus 1 MiB: at 17 MB of RSS the allocator's
+# one-off arenas exceed 1 %; 314 steps, so a leak of more than about 4 KiB a step fails), and the
+# run restarted from its middle snapshot ends bit for bit where the straight run ended. Small here
+# (a few seconds); the long runs of issue 18 (Kelvin-Helmholtz at 256^2, Evrard to t = 3), without
+# the slack, are the script's own examples.
+if(TARGET kelvin_helmholtz AND SPH_SYSTEM_PYTHON)
+  add_test(NAME "faults: long run keeps its memory and restarts exactly"
+    COMMAND ${SPH_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/faults/long_run.py $<TARGET_FILE:kelvin_helmholtz>
+            ${CMAKE_CURRENT_BINARY_DIR}/faults/long_run --args "--n 32 --t-end 1.0 --threads 2" --snapshots 8 --rss-slack-kib 1024)
+  set_tests_properties("faults: long run keeps its memory and restarts exactly" PROPERTIES LABELS "faults" TIMEOUT 300)
+endif()
