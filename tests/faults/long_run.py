@@ -27,22 +27,7 @@ import subprocess
 import sys
 import time
 
-import h5py
-import numpy as np
-
-
-def same_snapshot(a, b):
-    """None when every PartType0 dataset and Header/Time of a and b are equal, else the difference."""
-    with h5py.File(a, "r") as fa, h5py.File(b, "r") as fb:
-        if not np.array_equal(fa["Header"].attrs["Time"], fb["Header"].attrs["Time"]):
-            return f"Header/Time {fa['Header'].attrs['Time']} vs {fb['Header'].attrs['Time']}"
-        names = sorted(set(fa["PartType0"].keys()) | set(fb["PartType0"].keys()))
-        for n in names:
-            if n not in fa["PartType0"] or n not in fb["PartType0"]:
-                return f"PartType0/{n} is in one file only"
-            if not np.array_equal(fa["PartType0"][n][...], fb["PartType0"][n][...]):
-                return f"PartType0/{n} differs"
-    return None
+from faults import same_snapshot  # tests/faults/faults.py, beside this script
 
 
 def rss_kib(pid):
