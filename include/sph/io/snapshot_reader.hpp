@@ -423,7 +423,10 @@ P read_snapshot(const std::filesystem::path& given, SnapshotMeta* meta_out = nul
     SnapshotMeta mk;
     detail::FileRead sk;
     const P pk = k == part ? std::move(p) : detail::read_file<P>(member, &mk, nullptr, opt, sk);
-    if (k == part) sk = said, mk = given_meta;
+    if (k == part) {  // read above
+      sk = said;
+      mk = given_meta;
+    }
     if (sk.files != files)
       h5::fail(member, "Header/NumFilesPerSnapshot", message("is ", sk.files, " but '", name, "' says ", files));
     if (k == 0) first = mk;
