@@ -210,8 +210,7 @@ int run_scene(const params::RunConfig& c, const RunFlags& f) {
               sim->state().time, c.time_end);
   const double E0 = conserved(sim->particles()).total_energy();
 
-  Statistics<Scene> stats(out / "statistics.txt", c.statistics_time_first, c.statistics_delta_time,
-                          !f.restart.empty());
+  Statistics<Scene> stats(out / "statistics.txt", c.statistics_time_first, c.statistics_delta_time, !f.restart.empty());
   if (f.restart.empty()) stats.maybe_write(*sim, true);
   stats.start_after(sim->state().time);
 
