@@ -22,6 +22,7 @@
 
 #include "sph/core/box.hpp"
 #include "sph/core/errors.hpp"
+#include "sph/gravity/interaction_lists.hpp"
 #include "sph/gravity/multipoles.hpp"
 #include "sph/gravity/opening.hpp"
 #include "sph/gravity/softening.hpp"
@@ -116,14 +117,11 @@ class TreeGravity {
     const auto ng = static_cast<long long>(groups.size());
 #pragma omp parallel reduction(+ : n_multi, n_direct)
     {
-      std::vector<S> acc, pot, hinv;
+      GravityLists<S> lists;
 #pragma omp for schedule(dynamic, 4)
       for (long long gg = 0; gg < ng; ++gg) {
         const TreeNode<3>& grp = nodes[groups[static_cast<std::size_t>(gg)]];
         const std::uint32_t g0 = grp.first, gn = grp.count;
-        acc.assign(3 * std::size_t(gn), S(0));
-        pot.assign(gn, S(0));
-        hinv.resize(gn);
         Vec<3, S> qlo, qhi;
         for (int d = 0; d < 3; ++d) {
           qlo[d] = S(grp.lo[d]);
@@ -135,7 +133,8 @@ class TreeGravity {
           for (std::uint32_t i = g0; i < g0 + gn; ++i) amin = std::min(amin, a_old[src_.origin[i]]);
           if (!(amin < std::numeric_limits<S>::infinity())) amin = 0;
         }
-        for (std::uint32_t k = 0; k < gn; ++k) hinv[k] = S(1) / h[g0 + k];
+        // The walk: accepted nodes go to the cell list, opened leaves to the particle lists.
+        lists.clear();
         const auto descend = [&](const TreeNode<3>& nd, const Vec<3, S>& s) {
           const S gap2 = box_gap2(nd, s, qlo, qhi);
           const S hm = support * S(std::max(nd.hmax, grp.hmax));
@@ -147,76 +146,36 @@ class TreeGravity {
             d2 += e * e;
           }
           if (!accept_node(prm_, gap2, hm * hm, d2, mo.size, mo.mass, amin)) return true;
-          for (std::uint32_t k = 0; k < gn; ++k) {
-            const std::uint32_t i = g0 + k;
-            const S r[3] = {xs[0][i] - mo.com[0], xs[1][i] - mo.com[1], xs[2][i] - mo.com[2]};
-            add_node_field(mo, r, prm_.quadrupole, &acc[3 * k], pot[k]);
-          }
-          n_multi += gn;
+          lists.add_cell(mo);
           return false;
         };
-        const auto leaf = [&](const TreeNode<3>& nd, const Vec<3, S>&) {
-          const std::uint32_t j0 = nd.first, j1 = nd.first + nd.count;
-          const S *x0 = xs[0], *x1 = xs[1], *x2 = xs[2];
-          for (std::uint32_t k = 0; k < gn; ++k) {
-            const std::uint32_t i = g0 + k;
-            const S xi = x0[i], yi = x1[i], zi = x2[i];
-            // Newtonian for every pair (vectorised; i itself contributes nothing) ...
-            S ax = 0, ay = 0, az = 0, ph = 0;
-#pragma omp simd reduction(+ : ax, ay, az, ph)
-            for (std::uint32_t j = j0; j < j1; ++j) {
-              const S dx = xi - x0[j], dy = yi - x1[j], dz = zi - x2[j];
-              const S d2 = dx * dx + dy * dy + dz * dz;
-              const bool pair = j != i && d2 > S(0);  // a coincident particle: softened part only
-              const S ri = S(1) / std::sqrt(pair ? d2 : S(1)), mj = pair ? m[j] : S(0);
-              const S f = mj * ri * ri * ri;
-              ax -= f * dx;
-              ay -= f * dy;
-              az -= f * dz;
-              ph -= mj * ri;
-            }
-            // ... then, where the leaf comes within the softening support of i, the pairs
-            // closer than support max(h_i, h_j) exchange the Newtonian law for the softened one.
-            S gap2 = 0;
-            const S xq[3] = {xi, yi, zi};
-            for (int d = 0; d < 3; ++d) {
-              const S e = std::max({S(nd.lo[d]) - xq[d], xq[d] - S(nd.hi[d]), S(0)});
-              gap2 += e * e;
-            }
-            const S hreach = support * std::max(h[i], S(nd.hmax));
-            if (gap2 < hreach * hreach) {
-              for (std::uint32_t j = j0; j < j1; ++j) {
-                if (j == i) continue;
-                const S dx = xi - x0[j], dy = yi - x1[j], dz = zi - x2[j];
-                const S r2 = dx * dx + dy * dy + dz * dz;
-                const S hm = support * std::max(h[i], h[j]);
-                if (!(r2 < hm * hm)) continue;
-                const S r = std::sqrt(r2);
-                S pi, fi, pj, fj;
-                Law::pair(r2, r, hinv[k], pi, fi);
-                Law::pair(r2, r, S(1) / h[j], pj, fj);
-                const S w = S(0.5) * m[j];
-                const S ri = r > S(0) ? S(1) / r : S(0);
-                const S df = w * (fi + fj) - m[j] * ri * ri * ri;  // softened minus Newtonian
-                ax -= df * dx;
-                ay -= df * dy;
-                az -= df * dz;
-                ph += w * (pi + pj) + m[j] * ri;
-              }
-            }
-            acc[3 * k] += ax;
-            acc[3 * k + 1] += ay;
-            acc[3 * k + 2] += az;
-            pot[k] += ph;
-          }
-          n_direct += static_cast<long long>(gn) * (j1 - j0);
+        const auto leaf = [&](const TreeNode<3>& nd, const Vec<3, S>& s) {
+          const S hm = support * S(std::max(nd.hmax, grp.hmax));
+          if (box_gap2(nd, s, qlo, qhi) < hm * hm)
+            lists.add_near(xs, m, h, nd.first, nd.first + nd.count);
+          else
+            lists.add_far(xs, m, nd.first, nd.first + nd.count);
         };
         traverse(nodes, tree_.box(), qlo, qhi, std::numeric_limits<S>::infinity(), descend, leaf);
-        for (std::uint32_t k = 0; k < gn; ++k) {
-          const auto o = static_cast<Eigen::Index>(src_.origin[g0 + k]);
-          for (int d = 0; d < 3; ++d) out.a(d, o) = prm_.G * acc[3 * k + static_cast<std::size_t>(d)];
-          out.phi[static_cast<std::size_t>(o)] = prm_.G * pot[k];
+        // The sums, one target at a time over the whole lists.
+        for (std::uint32_t i = g0; i < g0 + gn; ++i) {
+          const S xi = xs[0][i], yi = xs[1][i], zi = xs[2][i];
+          S a[3] = {0, 0, 0}, ph = 0;
+          if (prm_.quadrupole)
+            cells_field<true>(lists, xi, yi, zi, a, ph);
+          else
+            cells_field<false>(lists, xi, yi, zi, a, ph);
+          newtonian_field(lists.fm.size(), lists.fx.data(), lists.fy.data(), lists.fz.data(), lists.fm.data(), xi, yi,
+                          zi, a, ph);
+          newtonian_field(lists.nm.size(), lists.nx.data(), lists.ny.data(), lists.nz.data(), lists.nm.data(), xi, yi,
+                          zi, a, ph);
+          near_correction<Law>(lists, i, xi, yi, zi, h[i], S(1) / h[i], a, ph);
+          const auto o = static_cast<Eigen::Index>(src_.origin[i]);
+          for (int d = 0; d < 3; ++d) out.a(d, o) = prm_.G * a[d];
+          out.phi[static_cast<std::size_t>(o)] = prm_.G * ph;
         }
+        n_multi += static_cast<long long>(gn) * static_cast<long long>(lists.cells());
+        n_direct += static_cast<long long>(gn) * static_cast<long long>(lists.particles());
       }
     }
     if (counts) *counts = {n_multi, n_direct};
