@@ -3,9 +3,12 @@
 // Morton order, upward pass, walk) against direct summation with the same softened law
 // (gravity/direct.hpp), on the same particles: a Plummer sphere (Henon units) or a uniform
 // sphere (R = M = 1), N particles, Plummer-equivalent softening --eps, the geometric criterion at
-// each --theta, quadrupoles on (or --monopole).
+// each --theta, quadrupoles on (or --monopole). With --criterion relative, GADGET-2's relative
+// criterion at each --alpha instead, with |a_old| from one untimed geometric evaluation at the
+// first --theta (as a run has it from its previous step); that theta is the line's `theta`.
 //
 //   bench_gravity [--n 1e4,1e5,1e6] [--dist plummer,uniform-sphere] [--theta 0.5,0.7]
+//                 [--criterion geometric,relative] [--alpha 0.001,0.0025]
 //                 [--threads 1,2] [--sample 1000] [--eps 0.01] [--repeat 3] [--direct-max 2e5]
 //
 // Errors: |a_tree - a_direct| / |a_direct| on a random sample of --sample particles (direct
@@ -13,7 +16,9 @@
 // best of --repeat runs, per particle. Direct summation is timed on the sample and scaled to
 // per particle (N sources each), for N <= --direct-max. One JSON object per measurement and line,
 // keys code (ours, direct), dist, n, theta, threads, us_per_particle, build_us_per_particle,
-// walk_us_per_particle, err_p50, err_p99, err_max, bytes_per_particle, interactions_per_particle.
+// walk_us_per_particle, err_p50, err_p99, err_max, bytes_per_particle, interactions_per_particle
+// (cells_per_particle + particles_per_particle: multipole and pair interactions), criterion,
+// alpha (relative only).
 // Run it alone on the machine: the timings mean nothing on shared cores.
 #include <algorithm>
 #include <chrono>
@@ -66,6 +71,7 @@ double seconds_since(clock_type::time_point t0) {
 int main(int argc, char** argv) {
   sph::examples::CommandLine cl{"tree gravity against direct summation", "bench_gravity"};
   std::string ns = "1e4", dists = "plummer,uniform-sphere", thetas = "0.5,0.7", threads_s = "1";
+  std::string criteria = "geometric", alphas = "0.001,0.0025";
   std::size_t sample = 1000;
   double eps = 0.01, direct_max = 2e5;
   int repeat = 3;
@@ -73,6 +79,8 @@ int main(int argc, char** argv) {
   cl.add("--n", ns, "particle counts, comma separated");
   cl.add("--dist", dists, "plummer, uniform-sphere");
   cl.add("--theta", thetas, "opening angles in (0, 1], comma separated");
+  cl.add("--criterion", criteria, "geometric, relative (comma separated)");
+  cl.add("--alpha", alphas, "tolerances of the relative criterion, comma separated");
   cl.add("--threads", threads_s, "thread counts, comma separated");
   cl.add("--sample", sample, "particles whose force error is measured").range(1, 1 << 30);
   cl.add("--eps", eps, "Plummer-equivalent softening").positive();
@@ -86,14 +94,20 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "bench_gravity: error: --dist: unknown distribution '%s'\n", w.c_str());
       return 2;
     }
-  std::vector<double> nlist, tlist;
+  for (const auto& w : parse_words(criteria))
+    if (w != "geometric" && w != "relative") {
+      std::fprintf(stderr, "bench_gravity: error: --criterion: unknown criterion '%s'\n", w.c_str());
+      return 2;
+    }
+  std::vector<double> nlist, tlist, alist;
   std::vector<int> thlist;
   try {
     nlist = parse_list<double>(ns);
     tlist = parse_list<double>(thetas);
+    alist = parse_list<double>(alphas);
     thlist = parse_list<int>(threads_s);
   } catch (const std::exception&) {
-    std::fprintf(stderr, "bench_gravity: error: --n, --theta and --threads take comma-separated numbers\n");
+    std::fprintf(stderr, "bench_gravity: error: --n, --theta, --alpha and --threads take comma-separated numbers\n");
     return 2;
   }
   for (double th : tlist)
@@ -101,6 +115,27 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "bench_gravity: error: --theta %g must lie in (0, 1]\n", th);
       return 2;
     }
+  for (double al : alist)
+    if (!(al > 0 && std::isfinite(al))) {
+      std::fprintf(stderr, "bench_gravity: error: --alpha %g must be positive and finite\n", al);
+      return 2;
+    }
+  if (tlist.empty() || alist.empty()) {
+    std::fprintf(stderr, "bench_gravity: error: --theta and --alpha need at least one value\n");
+    return 2;
+  }
+  // The tree evaluations to time: (criterion, theta, alpha).
+  struct Config {
+    bool relative;
+    double theta, alpha;
+  };
+  std::vector<Config> configs;
+  for (const auto& w : parse_words(criteria)) {
+    if (w == "geometric")
+      for (double th : tlist) configs.push_back({false, th, 0});
+    else
+      for (double al : alist) configs.push_back({true, tlist.front(), al});
+  }
   for (const auto& dist : parse_words(dists)) {
     for (double nd : nlist) {
       const auto n = std::size_t(nd);
@@ -176,10 +211,21 @@ int main(int argc, char** argv) {
               dist.c_str(), n, th, 1e6 * t / double(idx.size()), double(5 * sizeof(double) + sizeof(std::size_t)),
               sink);
         }
-        for (double theta : tlist) {
+        for (const Config& cf : configs) {
+          const double theta = cf.theta;
           sph::GravityParams<double> prm;
           prm.theta = theta;
           prm.quadrupole = !monopole;
+          std::vector<double> a_old;
+          if (cf.relative) {
+            sph::TreeGravity<Kernel> tg(prm);
+            tg.build(src);
+            const auto first = tg.compute();
+            a_old.resize(n);
+            for (std::size_t i = 0; i < n; ++i) a_old[i] = first.a.col(Eigen::Index(i)).norm();
+            prm.criterion = sph::OpeningCriterion::relative;
+            prm.alpha = cf.alpha;
+          }
           double best = 1e300, best_build = 0, best_walk = 0;
           sph::GravityField<double> field;
           sph::GravityWalkCounts counts;
@@ -190,7 +236,7 @@ int main(int argc, char** argv) {
             tg.build(src);
             const double tb = seconds_since(t0);
             const auto t1 = clock_type::now();
-            field = tg.compute({}, &counts);
+            field = tg.compute(a_old, &counts);
             const double tw = seconds_since(t1);
             if (tb + tw < best) {
               best = tb + tw;
@@ -208,10 +254,14 @@ int main(int argc, char** argv) {
               "{\"code\": \"ours\", \"dist\": \"%s\", \"n\": %zu, \"theta\": %g, \"threads\": %d, \"quadrupole\": %s, "
               "\"us_per_particle\": %.6g, \"build_us_per_particle\": %.6g, \"walk_us_per_particle\": %.6g, "
               "\"err_p50\": %.4g, \"err_p99\": %.4g, \"err_max\": %.4g, \"bytes_per_particle\": %.6g, "
-              "\"interactions_per_particle\": %.6g}\n",
+              "\"interactions_per_particle\": %.6g, \"cells_per_particle\": %.6g, \"particles_per_particle\": %.6g, "
+              "\"criterion\": \"%s\"%s}\n",
               dist.c_str(), n, theta, th, monopole ? "false" : "true", 1e6 * best / double(n),
               1e6 * best_build / double(n), 1e6 * best_walk / double(n), q(0.5), q(0.99), err.back(),
-              double(bytes) / double(n), double(counts.multipole + counts.direct) / double(n));
+              double(bytes) / double(n), double(counts.multipole + counts.direct) / double(n),
+              double(counts.multipole) / double(n), double(counts.direct) / double(n),
+              cf.relative ? "relative" : "geometric",
+              cf.relative ? (", \"alpha\": " + std::to_string(cf.alpha)).c_str() : "");
           std::fflush(stdout);
         }
       }
