@@ -10,6 +10,14 @@
 //   bench_gravity [--n 1e4,1e5,1e6] [--dist plummer,uniform-sphere] [--theta 0.5,0.7]
 //                 [--criterion geometric,relative] [--alpha 0.001,0.0025]
 //                 [--threads 1,2] [--sample 1000] [--eps 0.01] [--repeat 3] [--direct-max 2e5]
+//                 [--write-particles PREFIX]
+//
+// --write-particles PREFIX writes, per distribution and N, the particles, the sample and its
+// exact accelerations to PREFIX_<dist>_<n>.bin, for a peer code timed on the same particles
+// (bench/peer_pytreegrav.py reads it). Layout, little-endian: the 8 bytes "SPHGRAV1", then
+// uint64 n, uint64 n_sample, float64 eps, float64 h (the kernel h of every particle; its
+// support is 2 h), then float64 x[n], y[n], z[n], m[n], uint64 sample[n_sample], and float64
+// ax[n_sample], ay[n_sample], az[n_sample] (direct summation, G = 1).
 //
 // Errors: |a_tree - a_direct| / |a_direct| on a random sample of --sample particles (direct
 // summation at those particles only, over all N), percentiles 50, 99 and the maximum. Times: the
@@ -23,6 +31,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <random>
 #include <sstream>
@@ -76,6 +85,7 @@ int main(int argc, char** argv) {
   double eps = 0.01, direct_max = 2e5;
   int repeat = 3;
   bool monopole = false;
+  std::string write_prefix;
   cl.add("--n", ns, "particle counts, comma separated");
   cl.add("--dist", dists, "plummer, uniform-sphere");
   cl.add("--theta", thetas, "opening angles in (0, 1], comma separated");
@@ -87,6 +97,7 @@ int main(int argc, char** argv) {
   cl.add("--repeat", repeat, "timed runs per measurement (the best is kept)").range(1, 1000);
   cl.add("--direct-max", direct_max, "largest N for which direct summation is timed");
   cl.flag("--monopole", monopole, "monopoles only (no quadrupoles)");
+  cl.add("--write-particles", write_prefix, "write particles, sample and exact forces to PREFIX_<dist>_<n>.bin");
   if (auto exit_code = cl.parse(argc, argv)) return *exit_code;
   std::printf("%s\n", bench::build_line().c_str());
   for (const auto& w : parse_words(dists))
@@ -177,6 +188,37 @@ int main(int argc, char** argv) {
           }
           exact[k] = a;
         }
+      }
+      if (!write_prefix.empty()) {
+        const std::string path = write_prefix + "_" + dist + "_" + std::to_string(n) + ".bin";
+        std::FILE* f = std::fopen(path.c_str(), "wb");
+        if (!f) {
+          std::fprintf(stderr, "bench_gravity: error: --write-particles: cannot open '%s' for writing\n", path.c_str());
+          return 2;
+        }
+        const std::uint64_t hdr[2] = {n, idx.size()};
+        const double par[2] = {eps, Law::plummer_equivalent_h(eps)};
+        bool ok = std::fwrite("SPHGRAV1", 1, 8, f) == 8 && std::fwrite(hdr, sizeof hdr, 1, f) == 1 &&
+                  std::fwrite(par, sizeof par, 1, f) == 1;
+        for (int d = 0; d < 3 && ok; ++d) {
+          std::vector<double> xd(n);
+          for (std::size_t i = 0; i < n; ++i) xd[i] = src.x(d, Eigen::Index(i));
+          ok = std::fwrite(xd.data(), sizeof(double), n, f) == n;
+        }
+        ok = ok && std::fwrite(src.m.data(), sizeof(double), n, f) == n;
+        std::vector<std::uint64_t> ids(idx.begin(), idx.end());
+        ok = ok && std::fwrite(ids.data(), sizeof(std::uint64_t), ids.size(), f) == ids.size();
+        for (int d = 0; d < 3 && ok; ++d) {
+          std::vector<double> ad(exact.size());
+          for (std::size_t k = 0; k < exact.size(); ++k) ad[k] = exact[k][d];
+          ok = std::fwrite(ad.data(), sizeof(double), ad.size(), f) == ad.size();
+        }
+        if (std::fclose(f) != 0 || !ok) {
+          std::remove(path.c_str());
+          std::fprintf(stderr, "bench_gravity: error: --write-particles: writing '%s' failed\n", path.c_str());
+          return 2;
+        }
+        std::fprintf(stderr, "bench_gravity: wrote %s\n", path.c_str());
       }
       for (int th : thlist) {
 #ifdef _OPENMP

@@ -4,6 +4,9 @@
 #   scripts/bootstrap.sh test   install what is missing, build (ci: -Werror), run the suite (ctest);
 #                               then, given no arguments, build the fuzz harnesses (preset fuzz:
 #                               clang) and fuzz each for SPH_FUZZ_SECONDS (default 20; docs/fuzzing.md)
+#   scripts/bootstrap.sh peers  install what is missing, build bench_gravity (release) and the peer
+#                               benchmarks' Python environment (build/peer-venv: pytreegrav from PyPI,
+#                               bench/make_peer_venv.sh); nothing is timed
 #   scripts/bootstrap.sh tsan   install clang 16 and LLVM's OpenMP, build the tsan preset (one job:
 #                               tens of CPU-minutes), run its suite (ctest --preset tsan [args])
 # Idempotent: when every package is present and the build is current it installs and rebuilds
@@ -75,6 +78,11 @@ case "$mode" in
     ctest --preset fuzz || status=$?
     exit "$status"
     ;;
+  peers)
+    build release bench_gravity
+    bench/make_peer_venv.sh build/peer-venv >/dev/null
+    echo "peers: build/release/bench/bench_gravity and build/peer-venv/bin/python bench/peer_pytreegrav.py (bench/README.md)"
+    ;;
   tsan)
     if [ ! -f build/tsan/CMakeCache.txt ]; then
       cmake --preset tsan >/dev/null
@@ -83,7 +91,7 @@ case "$mode" in
     exec ctest --preset tsan "$@"
     ;;
   *)
-    echo "usage: scripts/bootstrap.sh run|test|tsan [args...]" >&2
+    echo "usage: scripts/bootstrap.sh run|test|peers|tsan [args...]" >&2
     exit 2
     ;;
 esac
