@@ -138,8 +138,7 @@ inline void newtonian_field(std::size_t n, const S* x, const S* y, const S* z, c
 /// xi, softening h_i with hinv = 1/h_i): pairs closer than support max(h_i, h_j) exchange the
 /// Newtonian law (added by newtonian_field) for the softened one.
 template <class Law, class S>
-inline void near_correction(const GravityLists<S>& L, std::uint32_t i, S xi, S yi, S zi, S hi, S hinv, S a[3],
-                            S& phi) {
+inline void near_correction(const GravityLists<S>& L, std::uint32_t i, S xi, S yi, S zi, S hi, S hinv, S a[3], S& phi) {
   const std::size_t n = L.nm.size();
   const S support = Law::support;
   S ax = 0, ay = 0, az = 0, ph = 0;

@@ -151,20 +151,16 @@ class TreeGravity {
         };
         const auto leaf = [&](const TreeNode<3>& nd, const Vec<3, S>& s) {
           const S hm = support * S(std::max(nd.hmax, grp.hmax));
-          if (box_gap2(nd, s, qlo, qhi) < hm * hm)
-            lists.add_near(xs, m, h, nd.first, nd.first + nd.count);
-          else
-            lists.add_far(xs, m, nd.first, nd.first + nd.count);
+          if (box_gap2(nd, s, qlo, qhi) < hm * hm) lists.add_near(xs, m, h, nd.first, nd.first + nd.count);
+          else lists.add_far(xs, m, nd.first, nd.first + nd.count);
         };
         traverse(nodes, tree_.box(), qlo, qhi, std::numeric_limits<S>::infinity(), descend, leaf);
         // The sums, one target at a time over the whole lists.
         for (std::uint32_t i = g0; i < g0 + gn; ++i) {
           const S xi = xs[0][i], yi = xs[1][i], zi = xs[2][i];
           S a[3] = {0, 0, 0}, ph = 0;
-          if (prm_.quadrupole)
-            cells_field<true>(lists, xi, yi, zi, a, ph);
-          else
-            cells_field<false>(lists, xi, yi, zi, a, ph);
+          if (prm_.quadrupole) cells_field<true>(lists, xi, yi, zi, a, ph);
+          else cells_field<false>(lists, xi, yi, zi, a, ph);
           newtonian_field(lists.fm.size(), lists.fx.data(), lists.fy.data(), lists.fz.data(), lists.fm.data(), xi, yi,
                           zi, a, ph);
           newtonian_field(lists.nm.size(), lists.nx.data(), lists.ny.data(), lists.nz.data(), lists.nm.data(), xi, yi,
