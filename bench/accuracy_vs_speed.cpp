@@ -14,13 +14,20 @@
 //                                          on n^3 lattices, --sedov-n 16,24,32 by default (one
 //                                          64^3 run is 6-8 min on one thread, all three variants
 //                                          20 min per repeat), DIR/accuracy_vs_speed_sedov.csv
+//   accuracy_vs_speed --out DIR --kh       also the 2-D Kelvin-Helmholtz instability (opt-in, slow):
+//                                          growth rate of the mode over 0.75 <= t <= 1.5 over linear
+//                                          theory's, at --kh-n 64,128 by default (add 256 for the
+//                                          chart's third point: ~4 x the 128 run per repeat),
+//                                          DIR/accuracy_vs_speed_kh.csv
 //
 // Methods. Grid (sph/grid): lax-wendroff (Lapidus nu = 1), operator-split (von Neumann-Richtmyer
 // C = 2), godunov (MUSCL-Hancock, HLLC, van Leer), each at its default Courant number, on
 // 100 ... 6400 cells over [-0.5, 0.5]. SPH (the engine, scenes::shock_tube_1d, N particles in the
 // tube, 8:1 split): the shock-tube defaults (scenes::ShockTubeDefaults: Monaghan viscosity with
 // the Morris-Monaghan switch, XSPH, no conductivity) with each kernel, and with the cubic spline
-// the constant-alpha viscosity (no switch) and the Price (2008) conductivity.
+// the constant-alpha viscosity (no switch) and the Price (2008) conductivity; and the cubic spline
+// with the IAD gradients (physics/iad.hpp, Garcia-Senz et al. 2012) instead of the kernel gradient.
+// Sedov and Kelvin-Helmholtz run the examples' defaults beside the same with IAD.
 // Smoothing factors. M4 runs at the defaults' eta = 1.0, where its 1-D lattice sum is exact. The
 // other kernels run where their 1-D lattice density bias, sum_j W(j dx, eta dx) dx - 1, is small
 // (Dehnen & Aly 2012, MNRAS 425, 1068, section 4, ask for more neighbours for the Wendland
@@ -48,6 +55,7 @@
 
 #include "build_info.hpp"
 #include "common/command_line.hpp"
+#include "problems/kelvin_helmholtz.hpp"
 #include "problems/sedov.hpp"
 #include "problems/shock_tube.hpp"
 #include "problems/sod_charted_methods.hpp"
@@ -134,6 +142,11 @@ constexpr sph::Physics with_switch = sph::scenes::ShockTubeDefaults::physics;
 // (as charted: the symmetric energy form for these two)
 constexpr sph::Physics no_switch{.viscosity_switch = sph::ViscositySwitch::none};
 constexpr sph::Physics with_conductivity{.viscosity_switch = sph::ViscositySwitch::morris_monaghan};
+constexpr sph::Physics with_switch_iad = [] {
+  sph::Physics p = with_switch;
+  p.gradients = sph::Gradients::iad;
+  return p;
+}();
 template <template <int, class> class K>
 using Tube = sph::programs::ProgramScene<1, K>;
 
@@ -193,6 +206,9 @@ using Blast = sph::programs::ProgramScene<3, K>;
 constexpr sph::Physics sedov_switch{.viscosity_switch = sph::ViscositySwitch::cullen_dehnen,
                                     .energy = sph::EnergyForm::asymmetric};
 constexpr sph::Physics sedov_plain{.energy = sph::EnergyForm::asymmetric};
+constexpr sph::Physics sedov_switch_iad{.viscosity_switch = sph::ViscositySwitch::cullen_dehnen,
+                                        .energy = sph::EnergyForm::asymmetric,
+                                        .gradients = sph::Gradients::iad};
 
 struct SedovMethod {
   std::string name;
@@ -201,7 +217,68 @@ struct SedovMethod {
 std::vector<SedovMethod> sedov_methods() {
   return {{"sph3d-cubic", [](int n) { return run_sedov<Blast<sph::CubicSpline>>(n, 1.2, sedov_switch); }},
           {"sph3d-cubic-no-switch", [](int n) { return run_sedov<Blast<sph::CubicSpline>>(n, 1.2, sedov_plain); }},
-          {"sph3d-wendland-c2", [](int n) { return run_sedov<Blast<sph::WendlandC2>>(n, 1.5, sedov_switch); }}};
+          {"sph3d-wendland-c2", [](int n) { return run_sedov<Blast<sph::WendlandC2>>(n, 1.5, sedov_switch); }},
+          {"sph3d-cubic-iad", [](int n) { return run_sedov<Blast<sph::CubicSpline>>(n, 1.2, sedov_switch_iad); }}};
+}
+
+// ---- 2-D Kelvin-Helmholtz (scenes/kelvin_helmholtz.hpp, McNally et al. 2012) as the example
+// kelvin_helmholtz runs it by default: Wendland C4 at eta 1.8, the Cullen-Dehnen switch, Price
+// (2008) conductivity alpha_u = 1, the asymmetric energy form, to t = 1.5. The figure is the
+// growth rate of the mode amplitude M over 0.75 <= t <= 1.5 over linear theory's for the same
+// seed and samples (one per step, a landing on t-end one sample, as the example takes them).
+struct KhResult {
+  double ratio, amplitude_ratio;
+  long long steps, updates, N;
+};
+template <class Sc>
+KhResult run_kh(int n, double eta, sph::Physics physics, double alpha_u, bool beta_follows_alpha = false) {
+  constexpr double t_end = 1.5, fit_from = 0.75, gamma = 5.0 / 3.0;
+  sph::Parameters<Sc> prm;
+  prm.physics = physics;
+  prm.eos.gamma = gamma;
+  prm.h.eta = eta;
+  prm.force.conductivity.alpha_u = alpha_u;
+  prm.force.viscosity.beta_follows_alpha = beta_follows_alpha;
+  const sph::scenes::KelvinHelmholtzSetup setup;
+  auto kh = sph::scenes::kelvin_helmholtz<Sc>(setup, n, prm.eos, eta);
+  sph::Simulation<Sc> sim(std::move(kh.particles), prm, kh.box);
+  std::vector<double> ts{0}, Ms{sph::scenes::kh_mode_amplitude(sim.particles(), setup)};
+  bool landing = false;
+  while (sim.state().time < t_end) {
+    if (2 * sim.state().dt_next > t_end - sim.state().time) landing = true;  // step_towards' rule
+    sim.step_towards(t_end);
+    if (landing && sim.state().time < t_end) continue;
+    landing = false;
+    ts.push_back(sim.state().time);
+    Ms.push_back(sph::scenes::kh_mode_amplitude(sim.particles(), setup));
+  }
+  const std::vector<double> Ml = sph::scenes::kh_linear_amplitude(setup, gamma, ts);
+  const double sigma = sph::scenes::exponential_growth_rate(ts, Ms, fit_from, t_end);
+  const double sigma_lin = sph::scenes::exponential_growth_rate(ts, Ml, fit_from, t_end);
+  return {sigma / sigma_lin, Ms.back() / Ml.back(), static_cast<long long>(sim.state().step),
+          static_cast<long long>(sim.state().particle_updates), static_cast<long long>(sim.particles().size())};
+}
+template <template <int, class> class K>
+using Layer = sph::programs::ProgramScene<2, K>;
+constexpr sph::Physics kh_switch{.viscosity_switch = sph::ViscositySwitch::cullen_dehnen,
+                                 .energy = sph::EnergyForm::asymmetric};
+constexpr sph::Physics kh_switch_iad{.viscosity_switch = sph::ViscositySwitch::cullen_dehnen,
+                                     .energy = sph::EnergyForm::asymmetric,
+                                     .gradients = sph::Gradients::iad};
+
+struct KhMethod {
+  std::string name;
+  std::function<KhResult(int)> run;
+};
+// kh-wendland-c4 is the example's default; -beta-switched: --viscosity-beta switched; -iad:
+// --gradients iad (without conductivity, which costs IAD more growth than it gains it)
+std::vector<KhMethod> kh_methods() {
+  using C4 = Layer<sph::WendlandC4>;
+  return {{"kh-wendland-c4", [](int n) { return run_kh<C4>(n, 1.8, kh_switch, 1.0); }},
+          {"kh-wendland-c4-beta-switched", [](int n) { return run_kh<C4>(n, 1.8, kh_switch, 1.0, true); }},
+          {"kh-wendland-c4-iad", [](int n) { return run_kh<C4>(n, 1.8, kh_switch_iad, 1.0); }},
+          {"kh-wendland-c4-iad-beta-switched-no-conductivity",
+           [](int n) { return run_kh<C4>(n, 1.8, kh_switch_iad, 0.0, true); }}};
 }
 
 std::vector<Method> all_methods(bool quick) {
@@ -226,6 +303,8 @@ std::vector<Method> all_methods(bool quick) {
                [](std::size_t n) { return run_sph<Tube<sph::CubicSpline>>(n, eta_m4, no_switch); }});
   m.push_back({"sph", "sph-cubic-conductivity", sph_n,
                [](std::size_t n) { return run_sph<Tube<sph::CubicSpline>>(n, eta_m4, with_conductivity, 1.0); }});
+  m.push_back({"sph", "sph-cubic-iad", sph_n,
+               [](std::size_t n) { return run_sph<Tube<sph::CubicSpline>>(n, eta_m4, with_switch_iad); }});
   return m;
 }
 
@@ -262,8 +341,8 @@ int main(int argc, char** argv) {
   sph::examples::CommandLine cl{"Accuracy against speed on Sod's shock tube: grid schemes and SPH variants",
                                 "accuracy_vs_speed"};
   std::string out = ".", only, plot_script;
-  bool quick = false, no_plot = false, sedov = false;
-  std::vector<int> sedov_n{16, 24, 32};
+  bool quick = false, no_plot = false, sedov = false, kh = false;
+  std::vector<int> sedov_n{16, 24, 32}, kh_n{64, 128};
   int repeats = 3;
   cl.add("--out", out, "output directory (created if missing)").show_default();
   cl.flag("--quick", quick, "3 resolutions of one method per family (CI)");
@@ -272,6 +351,8 @@ int main(int argc, char** argv) {
   cl.flag("--no-plot", no_plot, "do not call the plotting script");
   cl.flag("--sedov", sedov, "also run the 3-D Sedov blast with the SPH variants (slow)");
   cl.add("--sedov-n", sedov_n, "lattice sizes n (n^3 particles) for --sedov").delimiter(',');
+  cl.flag("--kh", kh, "also run the 2-D Kelvin-Helmholtz instability, defaults and IAD (slow)");
+  cl.add("--kh-n", kh_n, "particles across the light gas for --kh (e.g. 64,128,256)").delimiter(',');
   cl.add("--plot-script", plot_script, "path of plot_accuracy_vs_speed.py (default: next to this source)");
   if (auto exit_code = cl.parse(argc, argv)) return *exit_code;
   std::printf("%s\n", bench::build_line().c_str());
@@ -356,6 +437,36 @@ int main(int argc, char** argv) {
       }
     }
     std::printf("wrote %s\n", sedov_path.c_str());
+  }
+  if (kh) {
+    const std::string kh_path = out + "/accuracy_vs_speed_kh.csv";
+    std::ofstream kc(kh_path);
+    if (!kc) {
+      std::fprintf(stderr, "accuracy_vs_speed: error: --out: cannot write '%s'\n", kh_path.c_str());
+      return 2;
+    }
+    kc << "method,n,N,wall_s,growth_ratio,amplitude_ratio,steps,particle_updates,repeats\n";
+    kc.precision(6);
+    for (const KhMethod& m : kh_methods()) {
+      if (!selected(m.name, only)) continue;
+      for (int n : kh_n) {
+        KhResult r{};
+        double wall = 0;
+        try {
+          std::tie(r, wall) = median_run(repeats, [&] { return m.run(n); });
+        } catch (const sph::Error& e) {
+          std::fprintf(stderr, "accuracy_vs_speed: %s at n = %d failed: %s\n", m.name.c_str(), n, e.what());
+          continue;
+        }
+        kc << m.name << ',' << n << ',' << r.N << ',' << wall << ',' << r.ratio << ',' << r.amplitude_ratio << ','
+           << r.steps << ',' << r.updates << ',' << repeats << '\n';
+        kc.flush();
+        std::printf("%-34s n = %4d  %9.3f s  growth rate / linear %.4f  M / M_linear %.4f  (%lld steps)\n",
+                    m.name.c_str(), n, wall, r.ratio, r.amplitude_ratio, r.steps);
+        std::fflush(stdout);
+      }
+    }
+    std::printf("wrote %s\n", kh_path.c_str());
   }
   if (no_plot) return 0;
   if (plot_script.empty())

@@ -7,7 +7,9 @@ Three log-log panels (L1 of rho, v, p against the median wall time), one line pe
 (points = resolutions, labelled with N at the ends), and the Pareto front over all methods
 marked: the points no other point beats in both time and error. If accuracy_vs_speed_sedov.csv
 lies next to the CSV (accuracy_vs_speed --sedov), also accuracy_vs_speed_sedov.png next to the
-PNG: relative shock-radius error and L1(rho) of the 3-D Sedov blast against wall time.
+PNG: relative shock-radius error and L1(rho) of the 3-D Sedov blast against wall time. If
+accuracy_vs_speed_kh.csv lies there (accuracy_vs_speed --kh), also accuracy_vs_speed_kh.png: the
+Kelvin-Helmholtz growth rate over linear theory's against wall time, one line per scheme.
     /usr/bin/python3 bench/plot_accuracy_vs_speed.py CSV --cpp-table include/problems/sod_accuracy_table.hpp
 
 writes the CSV's measurements as the planner's compiled-in table instead (no plot).
@@ -87,6 +89,9 @@ def main(argv):
     sedov = os.path.join(os.path.dirname(os.path.abspath(argv[1])), "accuracy_vs_speed_sedov.csv")
     if os.path.exists(sedov):
         plot_sedov(sedov, os.path.splitext(argv[2])[0] + "_sedov.png")
+    kh = os.path.join(os.path.dirname(os.path.abspath(argv[1])), "accuracy_vs_speed_kh.csv")
+    if os.path.exists(kh):
+        plot_kh(kh, os.path.splitext(argv[2])[0] + "_kh.png")
     if not rows:
         print(f"plot_accuracy_vs_speed: {argv[1]}: no rows, no shock-tube chart")
         return
@@ -148,6 +153,32 @@ def plot_sedov(path, png):
         ax.set_title(f"3-D Sedov, t = 0.05: {title}")
         ax.grid(True, which="both", alpha=0.25)
     axes[0].legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(png, dpi=110)
+    print(f"wrote {png}")
+
+
+def plot_kh(path, png):
+    with open(path, newline="") as f:
+        rows = [r for r in csv.DictReader(f)]
+    if not rows:
+        return
+    fig, ax = plt.subplots(1, 1, figsize=(7, 5.5))
+    for m in dict.fromkeys(r["method"] for r in rows):
+        mr = sorted((r for r in rows if r["method"] == m), key=lambda r: int(r["n"]))
+        t = [float(r["wall_s"]) for r in mr]
+        g = [float(r["growth_ratio"]) for r in mr]
+        ax.plot(t, g, "-o", ms=4, label=m)
+        for r, ti, gi in zip(mr, t, g):
+            ax.annotate(f"n = {r['n']}", (ti, gi), fontsize=6, xytext=(3, 3), textcoords="offset points")
+    ax.axhline(1.0, color="k", lw=0.8, ls=":")
+    ax.axhline(0.9, color="grey", lw=0.8, ls="--", label="issue 19 target at n = 128")
+    ax.set_xscale("log")
+    ax.set_xlabel("wall time [s] (median, one thread)")
+    ax.set_ylabel("growth rate of M over 0.75 <= t <= 1.5 / linear theory's")
+    ax.set_title("Kelvin-Helmholtz (McNally et al. 2012)")
+    ax.grid(True, which="both", alpha=0.25)
+    ax.legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(png, dpi=110)
     print(f"wrote {png}")

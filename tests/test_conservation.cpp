@@ -1,6 +1,8 @@
 // Conservation laws of the whole engine over many steps: total linear momentum (pairwise
 // antisymmetry of every force term), angular momentum (central pair forces of radial kernels),
-// and total energy through a 3-D Sedov blast with adaptive h and viscosity.
+// and total energy through a 3-D Sedov blast with adaptive h and viscosity; linear momentum and
+// energy also with the IAD gradients (physics/iad.hpp), whose forces are antisymmetric but not
+// central (so angular momentum is not among their tests).
 // ctest-labels: physics
 #include <catch2/catch.hpp>
 
@@ -65,21 +67,35 @@ Simulation<Sc> run(const typename Sc::Particles& p, const Box<Sc::dim>& box, con
 }
 }  // namespace
 
+namespace {
+/// 400 random particles in the periodic unit cube, 100 steps: total momentum to 1e-13, mass exact.
+template <Scheme sc>
+void check_momentum_3d() {
+  using Sc = SchemeScene<3, CubicSpline, IdealGas, sc, BF>;
+  Box<3> box;
+  box.periodic = all<3>(true);
+  const auto p0 = disordered<typename Sc::Particles>(400, 1, 0, 1, 1.0);
+  const auto c0 = conserved(p0);
+  const auto sim = run<Sc>(p0, box, sc, 100);
+  const auto c1 = conserved(sim.particles());
+  INFO("|dP| / sum m|v| = " << (c1.momentum - c0.momentum).norm() / c0.momentum_scale);
+  CHECK((c1.momentum - c0.momentum).norm() / c0.momentum_scale < 1e-13);
+  CHECK(c1.mass == Approx(c0.mass).epsilon(1e-15));
+}
+}  // namespace
+
 TEST_CASE("total linear momentum is conserved to 1e-13 over 100 steps from a random disordered state") {
   SECTION("3-D periodic, Morris-Monaghan viscosity, conductivity, XSPH") {
     constexpr Scheme sc{.physics = {.viscosity_switch = ViscositySwitch::morris_monaghan},
                         .conductivity = true,
                         .xsph = true};
-    using Sc = SchemeScene<3, CubicSpline, IdealGas, sc, BF>;
-    Box<3> box;
-    box.periodic = all<3>(true);
-    const auto p0 = disordered<Sc::Particles>(400, 1, 0, 1, 1.0);
-    const auto c0 = conserved(p0);
-    const auto sim = run<Sc>(p0, box, sc, 100);
-    const auto c1 = conserved(sim.particles());
-    INFO("|dP| / sum m|v| = " << (c1.momentum - c0.momentum).norm() / c0.momentum_scale);
-    CHECK((c1.momentum - c0.momentum).norm() / c0.momentum_scale < 1e-13);
-    CHECK(c1.mass == Approx(c0.mass).epsilon(1e-15));
+    check_momentum_3d<sc>();
+  }
+  SECTION("3-D periodic, IAD gradients, Morris-Monaghan viscosity, conductivity, XSPH") {
+    constexpr Scheme sc{.physics = {.viscosity_switch = ViscositySwitch::morris_monaghan, .gradients = Gradients::iad},
+                        .conductivity = true,
+                        .xsph = true};
+    check_momentum_3d<sc>();
   }
   SECTION("2-D open, Balsara switch, asymmetric energy, Wendland C4") {
     constexpr Scheme sc{.physics = {.viscosity_switch = ViscositySwitch::balsara, .energy = EnergyForm::asymmetric}};
@@ -168,7 +184,9 @@ TEST_CASE("total angular momentum is conserved to 1e-13 over 100 steps for the r
   check_angular<WendlandC4, Isothermal, mm, 3>(1.0 / 8, 6);
 }
 
-TEST_CASE("total energy is conserved to 2e-4 through a 3-D Sedov blast on a 16^3 lattice to t = 0.1") {
+namespace {
+/// The worst |E(t) - E0|/E0 of the blast over 0 <= t <= 0.1 (checked every 0.01).
+double sedov_energy_error(Gradients gradients, double courant) {
   // Phantom's own regression set-up (its test_sedov, tolerance 2e-4 for global time steps): a
   // uniform lattice rho = 1 in the periodic box [-0.5, 0.5]^3, E = 1 spread evenly over the
   // particles within r < 2 eta dx of the centre, a cold medium elsewhere (here u = 1e-5 instead of
@@ -200,7 +218,8 @@ TEST_CASE("total energy is conserved to 2e-4 through a 3-D Sedov blast on a 16^3
   Parameters<Sc> prm;
   prm.eos.gamma = 5.0 / 3.0;
   prm.physics = ph;
-  prm.time.courant = 0.2;
+  prm.physics.gradients = gradients;
+  prm.time.courant = courant;
   prm.time.velocity_tolerance = 1e-3;
   Simulation<Sc> sim(p, prm, box);
   const double e0 = conserved(sim.particles()).total_energy();
@@ -218,10 +237,30 @@ TEST_CASE("total energy is conserved to 2e-4 through a 3-D Sedov blast on a 16^3
       rho_max = sim.particles().rho[k];
       r_dense = sim.particles().x.col(static_cast<Eigen::Index>(k)).norm();
     }
-  INFO("steps " << sim.state().step << " (" << sim.corrections() << " corrected), worst |dE|/E = " << worst
-                << ", densest particle at r = " << r_dense);
-  CHECK(worst <= 2e-4);
+  UNSCOPED_INFO(name_of(gradients) << " gradients, Courant " << courant << ": steps " << sim.state().step << " ("
+                                   << sim.corrections() << " corrected), worst |dE|/E = " << worst
+                                   << ", densest particle at r = " << r_dense);
   CHECK(r_dense > 0.25);
+  return worst;
+}
+}  // namespace
+
+TEST_CASE("total energy is conserved to 2e-4 through a 3-D Sedov blast on a 16^3 lattice to t = 0.1") {
+  CHECK(sedov_energy_error(Gradients::standard, 0.2) <= 2e-4);
+}
+
+TEST_CASE("with IAD gradients the energy error of the same Sedov blast is the integrator's: second order in dt") {
+  // The conservative IAD form (physics/iad.hpp) conserves energy exactly in the pair sums
+  // (test_iad); what is left is the KDK integrator's error, which must fall as dt^2. IAD's forces
+  // change more from step to step than the kernel gradient's (the velocity corrector acts on
+  // more steps), so at Phantom's step the error sits at Phantom's tolerance rather than below
+  // it: the test halves the step, where it must be within that tolerance, and checks the order
+  // (at least 1.5 between the two steps: the corrector's extra evaluations blur the exact 2).
+  const double e_full = sedov_energy_error(Gradients::iad, 0.2);
+  const double e_half = sedov_energy_error(Gradients::iad, 0.1);
+  INFO("worst |dE|/E " << e_full << " -> " << e_half << ": order " << std::log2(e_full / e_half));
+  CHECK(e_half <= 2e-4);
+  CHECK(e_full / e_half >= std::pow(2.0, 1.5));
 }
 
 }  // namespace test_conservation

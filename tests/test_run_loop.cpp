@@ -35,11 +35,15 @@ using Iso = sph::Scene<1, double, sph::CubicSpline, sph::Isothermal>;
 
 using sph::run::OutputSchedule;
 
-sph::Parameters<Tube> tube_parameters() { return sph::scenes::ShockTubeDefaults::parameters(1.4); }
+sph::Parameters<Tube> tube_parameters(sph::Gradients g = sph::Gradients::standard) {
+  auto prm = sph::scenes::ShockTubeDefaults::parameters(1.4);
+  prm.physics.gradients = g;
+  return prm;
+}
 
-sph::Simulation<Tube> tube_simulation(std::size_t n = 180) {
+sph::Simulation<Tube> tube_simulation(std::size_t n = 180, sph::Gradients g = sph::Gradients::standard) {
   auto tube = sph::scenes::ShockTubeDefaults::tube(sph::scenes::sod_left, sph::scenes::sod_right, n, 1.4);
-  return sph::Simulation<Tube>(std::move(tube.particles), tube_parameters(), tube.box);
+  return sph::Simulation<Tube>(std::move(tube.particles), tube_parameters(g), tube.box);
 }
 
 sph::Simulation<Iso> iso_simulation(double c0) {
@@ -197,6 +201,7 @@ TEST_CASE("a snapshot's metadata names the scheme that ran: kernel, gamma, eta, 
   CHECK(meta.scene == "sod");
   CHECK(meta.params.at("Run:particles") == "180");
   CHECK(meta.params.at("EoS:equation_of_state") == "ideal-gas");
+  CHECK(meta.params.at("Scheme:gradients") == "standard");
   check_same_run(state, sim.state());
   CHECK(sph::test::differing_fields(back, sim.particles()).empty());
 
@@ -212,6 +217,8 @@ TEST_CASE("a snapshot's metadata names the scheme that ran: kernel, gamma, eta, 
 }
 
 TEST_CASE("a run restarted from its middle snapshot ends bit-identical to the uninterrupted run", "[run][io]") {
+  const sph::Gradients g = GENERATE(sph::Gradients::standard, sph::Gradients::iad);
+  INFO("gradients " << sph::name_of(g));
   sph::test::TempDir full("run-full"), resumed("run-resumed");
   const double t_end = 0.04;
   auto options = [&](const sph::test::TempDir& dir) {
@@ -219,14 +226,14 @@ TEST_CASE("a run restarted from its middle snapshot ends bit-identical to the un
     opt.write = sph::run::snapshot_writer<Tube>(dir.path, {.scene = "sod"});
     return opt;
   };
-  auto sim = tube_simulation();
+  auto sim = tube_simulation(180, g);
   const auto first = sph::run::run(sim, options(full));
   REQUIRE(first.outputs.size() == 3);
   CHECK(first.outputs[1].name == sph::run::snapshot_path(full.path, 1).string());
 
   sph::io::SnapshotMeta meta;
   auto again =
-      sph::io::restart_from<Tube>(sph::run::snapshot_path(full.path, 1), tube_parameters(), {.scene = "sod"}, &meta);
+      sph::io::restart_from<Tube>(sph::run::snapshot_path(full.path, 1), tube_parameters(g), {.scene = "sod"}, &meta);
   CHECK(again.state().time == t_end / 2);
   CHECK(again.state().outputs_written == 2);
   const auto rest = sph::run::run(again, options(resumed));
@@ -246,7 +253,7 @@ TEST_CASE("a run restarted from its middle snapshot ends bit-identical to the un
 
   // From the initial state (step 0): output 0 is where it started, so 1 and 2 follow.
   sph::test::TempDir from_start("run-from-start");
-  auto first_again = sph::io::restart_from<Tube>(sph::run::snapshot_path(full.path, 0), tube_parameters());
+  auto first_again = sph::io::restart_from<Tube>(sph::run::snapshot_path(full.path, 0), tube_parameters(g));
   const auto all = sph::run::run(first_again, options(from_start));
   REQUIRE(all.outputs.size() == 2);
   CHECK(all.outputs[0].index == 1);
@@ -269,6 +276,9 @@ TEST_CASE("a restart with other parameters or from another scene is refused, nam
   prm.force.viscosity.alpha = 1.5;
   CHECK_THROWS_WITH(sph::io::restart_from<Tube>(file, prm),
                     Catch::Contains("Viscosity Model") && Catch::Contains("alpha_max=1.5"));
+  CHECK_THROWS_WITH(sph::io::restart_from<Tube>(file, tube_parameters(sph::Gradients::iad)),
+                    Catch::Contains("Parameters/Scheme:gradients") && Catch::Contains("standard") &&
+                        Catch::Contains("iad"));
   CHECK_THROWS_WITH(sph::io::restart_from<Tube>(file, tube_parameters(), {.scene = "sedov"}),
                     Catch::Contains("'sod'") && Catch::Contains("'sedov'"));
   CHECK_THROWS_WITH(sph::io::restart_from<Tube>(file, tube_parameters(), {.params = {{"Flags:--particles", "180"}}}),

@@ -128,8 +128,8 @@ TEST_CASE(
 // L1(rho) from 250 to 500 lies in [0.8, 1.3], and L1(rho) at 500 particles < 0.046, the Godunov
 // scheme's error at 400 cells in test_stability_grid (a Lagrangian method concentrates its
 // particles in the compressed shell).
-TEST_CASE("SPH survives the strong shock of Toro's test 3 and converges at first order",
-          "[stability][sph][strong-shock]") {
+namespace {
+void check_strong_shock(Gradients gradients) {
   using Def = scenes::ShockTubeDefaults;
   const analytic::Primitive left{1.0, 0.0, 1000.0}, right{1.0, 0.0, 0.01};
   const double g = 1.4, t = 0.012;
@@ -137,7 +137,9 @@ TEST_CASE("SPH survives the strong shock of Toro's test 3 and converges at first
   std::vector<double> l1;
   for (std::size_t n : {250, 500}) {
     auto tube = Def::tube(left, right, n, g, t);
-    Simulation<Def::Scene> sim(tube.particles, Def::parameters(g), tube.box);
+    auto prm = Def::parameters(g);
+    prm.physics.gradients = gradients;
+    Simulation<Def::Scene> sim(tube.particles, prm, tube.box);
     REQUIRE_NOTHROW(sim.advance_to(t));
     const auto& p = sim.particles();
     const auto e = analytic::riemann_l1(p.x.row(0), p.rho, p.v.row(0), p.p, exact, t, 0.0, -0.4, 0.4);
@@ -150,6 +152,17 @@ TEST_CASE("SPH survives the strong shock of Toro's test 3 and converges at first
   CHECK(order >= 0.8);
   CHECK(order <= 1.3);
   CHECK(l1[1] < 0.046);
+}
+}  // namespace
+
+TEST_CASE("SPH survives the strong shock of Toro's test 3 and converges at first order",
+          "[stability][sph][strong-shock]") {
+  check_strong_shock(Gradients::standard);
+}
+
+TEST_CASE("SPH with IAD gradients survives the strong shock of Toro's test 3 and converges at first order",
+          "[stability][sph][strong-shock][iad]") {
+  check_strong_shock(Gradients::iad);
 }
 
 }  // namespace test_stability_sph

@@ -109,6 +109,18 @@ TEST_CASE("1 and 2 threads give bit-identical runs") {
         .physics = {.viscosity_switch = ViscositySwitch::cullen_dehnen, .energy = EnergyForm::asymmetric}};
     check_threads<2, WendlandC4, sc>(4500, 2);
   }
+  SECTION("3-D, octree, IAD gradients, Morris-Monaghan switch, conductivity, XSPH") {
+    constexpr Scheme sc{.physics = {.viscosity_switch = ViscositySwitch::morris_monaghan, .gradients = Gradients::iad},
+                        .conductivity = true,
+                        .xsph = true};
+    check_threads<3, CubicSpline, sc>(5000, 4);
+  }
+  SECTION("2-D, octree, IAD gradients, Cullen-Dehnen switch, asymmetric energy, Wendland C4") {
+    constexpr Scheme sc{.physics = {.viscosity_switch = ViscositySwitch::cullen_dehnen,
+                                    .energy = EnergyForm::asymmetric,
+                                    .gradients = Gradients::iad}};
+    check_threads<2, WendlandC4, sc>(4500, 5);
+  }
   SECTION("1-D, continuity density, Balsara switch") {
     constexpr Scheme sc{
         .physics = {.density = DensityMethod::continuity, .viscosity_switch = ViscositySwitch::balsara}};

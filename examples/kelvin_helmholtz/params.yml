@@ -8,6 +8,8 @@ Scheme:                      # ours: what SWIFT fixes when it is compiled
   dimension: 2
   kernel: wendland-c4
   viscosity: cullen-dehnen
+  viscosity_beta_mode: switched
+  gradients: iad
   adiabatic_index: 1.6666666666666667
 
 InternalUnitSystem:
@@ -34,7 +36,7 @@ Statistics:
 SPH:
   resolution_eta: 1.8
   CFL_condition: 0.3
-  diffusion_alpha: 1         # Price (2008) artificial conductivity, as the program's default
+  diffusion_alpha: 0         # no artificial conductivity, as the program's default (with IAD)
 
 InitialConditions:
   file_name: kelvin-helmholtz.hdf5

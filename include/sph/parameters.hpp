@@ -90,10 +90,11 @@ std::string describe_viscosity(const Parameters<Scene>& prm) {
     case ViscositySwitch::morris_monaghan:
       return message("Monaghan92 alpha_max=", n(v.alpha), " beta=", n(v.beta),
                      ", Morris-Monaghan 1997 switch alpha_min=", n(prm.switches.alpha_min),
-                     " sigma=", n(prm.switches.sigma));
+                     " sigma=", n(prm.switches.sigma), v.beta_follows_alpha ? ", beta follows alpha" : "");
     case ViscositySwitch::cullen_dehnen:
       return message("Monaghan92 alpha_max=", n(v.alpha), " beta=", n(v.beta),
-                     ", Cullen-Dehnen 2010 switch sigma=", n(prm.switches.sigma));
+                     ", Cullen-Dehnen 2010 switch sigma=", n(prm.switches.sigma),
+                     v.beta_follows_alpha ? ", beta follows alpha" : "");
   }
   return "unknown";
 }

@@ -11,16 +11,23 @@
 //   kelvin_helmholtz --n 128                    128 particles across the light gas, to t = 1.5
 //   kelvin_helmholtz --n 64 --t-end 1 --fit-from 0.5 --fit-to 1
 //   kelvin_helmholtz --kernel wendland-c4 --viscosity monaghan --conductivity 0
+//   kelvin_helmholtz --gradients standard --viscosity-beta fixed --conductivity 1   the old defaults
 //
 // The growth rates are least-squares slopes of ln M(t) over the samples (one per step; the steps of
 // a landing on an output time give one) in [--fit-from, --fit-to], the same samples for SPH and
 // linear theory. The seed is not the eigenmode: in linear theory M first falls to 0.8 A (t ~ 0.3)
 // and grows at the eigenmode's rate (2.82) only from t ~ 0.8; the mode saturates near M ~ 0.3.
-// Defaults: the Wendland C4 kernel, the Cullen-Dehnen viscosity switch and Price (2008)
-// conductivity alpha_u = 1 (a contact with a density jump needs it to mix; Price 2008, J. Comput.
-// Phys. 227, 10040). Measured at 64 across, M(t = 1) is 0.13 of linear theory's with the cubic
-// spline, 0.31 with Wendland C4, 0.47 with the Gaussian (3x the cost): SPH at this resolution
-// smooths the L = 0.025 layer over ~2h = 0.04 and grows slower than the layer it was given. Bad
+// Defaults (issue 19; the growth-rate table of bench/README.md is the measurement): the Wendland
+// C4 kernel, the Cullen-Dehnen viscosity switch with the quadratic term following it
+// (--viscosity-beta switched: with beta fixed, beta mu^2 acts on every approaching pair of the
+// shear layer, where the switch has turned the linear term off), the IAD gradients (--gradients
+// iad, Garcia-Senz et al. 2012) and no artificial conductivity (--conductivity 0). With the
+// kernel gradient a contact with a density jump needs Price's (2008, J. Comput. Phys. 227,
+// 10040) conductivity to mix (--gradients standard --conductivity 1, the defaults before issue
+// 19); with IAD the conductivity only damps the mode. Measured with the defaults before issue
+// 19 at 64 across, M(t = 1) was 0.13 of linear theory's with the cubic spline, 0.31 with
+// Wendland C4, 0.47 with the Gaussian (3x the cost): SPH at this resolution smooths the L = 0.025
+// layer over ~2h = 0.04 and grows slower than the layer it was given. Bad
 // command-line input exits with status 2 and one line naming the flag; a run that goes unstable
 // exits with status 3.
 #include <algorithm>
@@ -168,7 +175,7 @@ int run(const HydroFlags& f, const KhFlags& kf) {
   j.add("amplitude_ratio", ratio).add("amplitude_deficit", deficit);
   j.add("E_total", c.total_energy()).add("E_error", E_error).add("E_error_abs", std::abs(E_error));
   j.add("momentum", mom);
-  j.add("kernel", f.kernel).add("viscosity", f.viscosity);
+  j.add("kernel", f.kernel).add("viscosity", f.viscosity).add("gradients", f.gradients);
   std::printf("%s\n", j.str().c_str());
   return 0;
 }
@@ -180,7 +187,9 @@ int main(int argc, char** argv) {
   HydroFlags f;
   f.kernel = "wendland-c4";
   f.viscosity = "switch";
-  f.conductivity = 1;
+  f.viscosity_beta = "switched";
+  f.gradients = "iad";
+  f.conductivity = 0;
   KhFlags kf;
   add_hydro_flags(cl, f, program);
   cl.add("--n", kf.n, "particles across x in the light (rho = 1) gas").show_default();

@@ -217,7 +217,7 @@ int run(const HydroFlags& f, const TubeFlags& tf, Parameters<Scene> prm) {
   j.add("t", t).add("steps", static_cast<long long>(sim->state().step));
   j.add("particle_updates", static_cast<long long>(sim->state().particle_updates - updates0));
   j.add("time_steps", f.time_steps).add("wall_s", wall);
-  j.add("kernel", f.kernel).add("eta", f.eta_value()).add("viscosity", f.viscosity);
+  j.add("kernel", f.kernel).add("eta", f.eta_value()).add("viscosity", f.viscosity).add("gradients", f.gradients);
   j.add("conductivity", f.conductivity).add("xsph", f.xsph);
   if (tf.plan) {
     j.add("target_l1", *tf.target_l1).add("target_norm", tf.target_norm).add("method", tf.plan->method);
@@ -236,6 +236,7 @@ int run_dim(const HydroFlags& f, const TubeFlags& tf) {
     Parameters<Scene> prm = make_parameters<Scene>(f, Def::physics);
     const auto d = Def::parameters(f.gamma);  // the tuned viscosity and switch constants
     prm.force.viscosity = d.force.viscosity;
+    prm.force.viscosity.beta_follows_alpha = f.viscosity_beta == "switched";
     prm.switches = d.switches;
     return run<Scene>(f, tf, prm);
   });

@@ -89,6 +89,7 @@ Parameters<Scene> parameters_of(const params::RunConfig& c) {
   Parameters<Scene> prm;
   HydroFlags names;  // the programs' mapping of viscosity names to the switch (hydro_run.hpp)
   names.viscosity = c.viscosity;
+  names.gradients = c.gradients;
   prm.physics = physics_of(names, Physics{.energy = EnergyForm::asymmetric});
   prm.eos.gamma = c.adiabatic_index;
   prm.h.eta = c.eta;
@@ -97,6 +98,7 @@ Parameters<Scene> parameters_of(const params::RunConfig& c) {
   prm.time.dt_max = c.dt_max;
   prm.force.viscosity.alpha = c.viscosity_alpha;
   prm.force.viscosity.beta = c.viscosity_beta;
+  prm.force.viscosity.beta_follows_alpha = c.viscosity_beta_mode == "switched";
   prm.switches.alpha_min = c.viscosity_alpha_min;
   prm.force.conductivity.alpha_u = c.diffusion_alpha;
   prm.force.xsph.epsilon = c.xsph_epsilon;

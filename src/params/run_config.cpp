@@ -23,6 +23,10 @@ Schema make_schema() {
   key("Scheme", "kernel", K::text, false, "cubic", "gaussian | cubic | wendland-c2 | wendland-c4");
   key("Scheme", "viscosity", K::text, false, "monaghan", "off | monaghan | balsara | morris-monaghan | cullen-dehnen");
   key("Scheme", "viscosity_beta", K::number, false, "2", "Monaghan (1992) beta");
+  key("Scheme", "viscosity_beta_mode", K::text, false, "fixed",
+      "fixed (beta constant) | switched (beta_ij = beta alpha_ij/alpha_max with a switch)");
+  key("Scheme", "gradients", K::text, false, "standard",
+      "standard (kernel gradient) | iad (integral approach, Garcia-Senz et al. 2012)");
   key("Scheme", "adiabatic_index", K::number, false, "1.6666666666666667", "gamma of the ideal gas");
   key("Scheme", "xsph_epsilon", K::number, false, "0", "XSPH drift epsilon in [0, 1]; 0: off");
   // SWIFT's.
@@ -103,6 +107,12 @@ RunConfig from(const ParameterFile& pf) {
   c.viscosity = pf.text("Scheme", "viscosity");
   require(one_of(c.viscosity, {"off", "monaghan", "balsara", "morris-monaghan", "cullen-dehnen"}), pf, "Scheme",
           "viscosity", "'" + c.viscosity + "' is none of off, monaghan, balsara, morris-monaghan, cullen-dehnen");
+  c.viscosity_beta_mode = pf.text("Scheme", "viscosity_beta_mode");
+  require(one_of(c.viscosity_beta_mode, {"fixed", "switched"}), pf, "Scheme", "viscosity_beta_mode",
+          "'" + c.viscosity_beta_mode + "' is none of fixed, switched");
+  c.gradients = pf.text("Scheme", "gradients");
+  require(one_of(c.gradients, {"standard", "iad"}), pf, "Scheme", "gradients",
+          "'" + c.gradients + "' is none of standard, iad");
   c.viscosity_beta = pf.number("Scheme", "viscosity_beta");
   require(c.viscosity_beta >= 0, pf, "Scheme", "viscosity_beta", "must be >= 0");
   c.adiabatic_index = pf.number("Scheme", "adiabatic_index");

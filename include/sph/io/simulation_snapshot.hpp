@@ -7,6 +7,7 @@
 //                          (Isothermal: p = c0^2 rho, with EoS:c0 among the parameters)
 //   eta                    Parameters::h.eta
 //   viscosity              describe_viscosity(parameters): the model and switch that run
+//   Scheme:gradients       (in Parameters) name_of(Physics::gradients): standard | iad
 //   box, time              Simulation::box(), Simulation::state().time
 //   scene, units, params   SnapshotInfo (what the scene alone does not know)
 //
@@ -52,9 +53,9 @@ std::string default_scene_name() {
 }
 
 /// The hydro scheme's part of the metadata from a scene's parameters: kernel, kernel gamma,
-/// adiabatic index (1 for an EOS without one), eta, the viscosity by describe_viscosity, and
-/// the EOS name (and c0 for an isothermal one) in params "EoS:...". The restart checks compare
-/// a file against exactly these.
+/// adiabatic index (1 for an EOS without one), eta, the viscosity by describe_viscosity, the
+/// gradient estimate in params "Scheme:gradients", and the EOS name (and c0 for an isothermal one) in params "EoS:...".
+/// The restart checks compare a file against exactly these.
 template <class Scene>
 void set_scheme(SnapshotMeta& meta, const Parameters<Scene>& prm) {
   set_kernel<typename Scene::Kernel>(meta);
@@ -67,6 +68,7 @@ void set_scheme(SnapshotMeta& meta, const Parameters<Scene>& prm) {
   if constexpr (requires { prm.eos.c0; }) meta.params["EoS:c0"] = message(static_cast<double>(prm.eos.c0));
   meta.eta = static_cast<double>(prm.h.eta);
   meta.viscosity = describe_viscosity(prm);
+  meta.params["Scheme:gradients"] = std::string(name_of(prm.physics.gradients));
 }
 
 /// The metadata of a snapshot of `sim` as it is now (see the top of this file).

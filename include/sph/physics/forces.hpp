@@ -1,6 +1,8 @@
 #pragma once
 // The force pass of a run: the pair terms its parameters select, composed by pair_pass
 // (physics/pair_pass.hpp) into one loop over each particle's neighbours:
+//   IadGradient       iad.hpp: the IAD vectors replacing grad W (Physics::gradients = iad), after
+//                     the per-particle matrix pass iad_matrices
 //   PressureTerm      momentum.hpp, energy.hpp: pressure force, pressure work, signal velocity
 //   ViscosityTerm     viscosity.hpp: Monaghan (1992), alpha_ij from the run's switch (switches.hpp)
 //   ConductivityTerm  conductivity.hpp: Price (2008), when alpha_u > 0
@@ -17,6 +19,7 @@
 #include "sph/core/errors.hpp"
 #include "sph/core/page_allocator.hpp"
 #include "sph/physics/conductivity.hpp"
+#include "sph/physics/iad.hpp"
 #include "sph/physics/momentum.hpp"
 #include "sph/physics/options.hpp"
 #include "sph/physics/pair_pass.hpp"
@@ -40,6 +43,7 @@ struct ForceScratch {
   WorkVector<S> hinv;  ///< 1/h_i
   WorkVector<S> P;     ///< p_i/(Omega_i rho_i^2)
   WorkVector<S> bal;   ///< Balsara f_i (when used)
+  WorkVector<S> C;     ///< the IAD matrices C_i (Gradients::iad; iad.hpp)
 };
 
 /// Forces of the current state under the run-time choices `ph` and `prm`, plus `extra` (a tuple
@@ -56,57 +60,72 @@ void compute_forces(P& p, const Finder& finder, const Physics& ph, const ForcePa
   const std::size_t n = p.size();
   const ViscositySwitch sw = ph.active_switch();
   const bool balsara = sw == ViscositySwitch::balsara;
+  const bool iad = ph.gradients == Gradients::iad;
   sc.P.resize(n);
   if (balsara) sc.bal.resize(n);
+  if (iad) iad_matrices<Kernel>(p, finder, sc.C);
 #pragma omp parallel for schedule(static) if (n >= min_parallel_particles)
   for (long long ii = 0; ii < static_cast<long long>(n); ++ii) {
     const auto i = static_cast<std::size_t>(ii);
-    sc.P[i] = pressure_over_rho2(p.p[i], p.rho[i], p.omega[i]);
+    // IAD replaces the kernel gradient that Omega corrects (iad.hpp): P = p/rho^2
+    sc.P[i] = pressure_over_rho2(p.p[i], p.rho[i], iad ? S(1) : p.omega[i]);
     if constexpr (F.velocity_gradients)
       if (balsara) sc.bal[i] = balsara_factor(p.divv[i], p.curlv[i], p.cs[i], p.h[i]);
   }
-  const PressureTerm<D, S> pressure{sc.P.data(), p.m.data(), p.cs.data(), ph.energy, prm.viscosity.beta};
   const auto& vp = prm.viscosity;
   // Without viscosity the constant-alpha term runs with alpha = beta = 0: Pi_ij = 0 exactly.
   const S alpha0 = ph.viscosity ? vp.alpha : S(0), beta = ph.viscosity ? vp.beta : S(0);
 
-  auto run = [&](const auto& visc, const auto& cond, const auto& xs) {
-    std::apply(
-        [&](const auto&... own) {
-      pair_pass<Kernel>(p, finder, active, sc.hinv, vsig, pressure, visc, cond, xs, detail::bound(own, p)...);
-        },
-        extra);
-  };
-  auto with_xsph = [&](const auto& visc, const auto& cond) {
-    if constexpr (F.xsph)
-      if (prm.xsph.epsilon > S(0)) return run(visc, cond, XsphTerm<Kernel>{p.m.data(), p.rho.data(), prm.xsph.epsilon});
-    if (prm.xsph.epsilon > S(0))
-      throw InputError("compute_forces: XSPH epsilon > 0 needs the field vxsph (Fields::xsph)");
-    run(visc, cond, NoTerm{});
-  };
-  auto with_conductivity = [&](const auto& visc) {
-    if constexpr (F.energy)
+  // G: the gradient estimate of the pressure and viscosity terms; geo: its geometry term
+  auto with_gradients = [&]<Gradients G>(const auto& geo) {
+    const PressureTerm<D, S, G> pressure{sc.P.data(), p.m.data(), p.cs.data(), ph.energy, prm.viscosity.beta};
+    auto run = [&](const auto& visc, const auto& cond, const auto& xs) {
+      std::apply(
+          [&](const auto&... own) {
+        pair_pass<Kernel>(p, finder, active, sc.hinv, vsig, geo, pressure, visc, cond, xs, detail::bound(own, p)...);
+          },
+          extra);
+    };
+    auto with_xsph = [&](const auto& visc, const auto& cond) {
+      if constexpr (F.xsph)
+        if (prm.xsph.epsilon > S(0))
+          return run(visc, cond, XsphTerm<Kernel>{p.m.data(), p.rho.data(), prm.xsph.epsilon});
+      if (prm.xsph.epsilon > S(0))
+        throw InputError("compute_forces: XSPH epsilon > 0 needs the field vxsph (Fields::xsph)");
+      run(visc, cond, NoTerm{});
+    };
+    auto with_conductivity = [&](const auto& visc) {
+      if constexpr (F.energy)
+        if (prm.conductivity.alpha_u > S(0))
+          return with_xsph(visc, ConductivityTerm<D, S>{p.m.data(), p.rho.data(), p.u.data(), p.p.data(),
+                                                        prm.conductivity.alpha_u});
       if (prm.conductivity.alpha_u > S(0))
-        return with_xsph(visc, ConductivityTerm<D, S>{p.m.data(), p.rho.data(), p.u.data(), p.p.data(),
-                                                      prm.conductivity.alpha_u});
-    if (prm.conductivity.alpha_u > S(0))
-      throw InputError("compute_forces: conductivity alpha_u > 0 needs an EOS with internal energy");
-    with_xsph(visc, NoTerm{});
-  };
-  const S *m = p.m.data(), *rho = p.rho.data(), *cs = p.cs.data(), *h = p.h.data();
-  if (sw == ViscositySwitch::none)
-    return with_conductivity(
-        ViscosityTerm<D, S, AlphaFrom::constant>{m, rho, cs, h, nullptr, nullptr, alpha0, beta, vp.eta2});
-  if constexpr (F.velocity_gradients)
-    if (balsara)
+        throw InputError("compute_forces: conductivity alpha_u > 0 needs an EOS with internal energy");
+      with_xsph(visc, NoTerm{});
+    };
+    const S *m = p.m.data(), *rho = p.rho.data(), *cs = p.cs.data(), *h = p.h.data();
+    if (sw == ViscositySwitch::none)
       return with_conductivity(
-          ViscosityTerm<D, S, AlphaFrom::balsara>{m, rho, cs, h, nullptr, sc.bal.data(), alpha0, beta, vp.eta2});
-  if (balsara)
-    throw InputError("compute_forces: the Balsara switch needs the fields divv, curlv (Fields::velocity_gradients)");
-  if constexpr (F.alpha)
-    return with_conductivity(
-        ViscosityTerm<D, S, AlphaFrom::per_particle>{m, rho, cs, h, p.alpha.data(), nullptr, alpha0, beta, vp.eta2});
-  throw InputError(message("compute_forces: viscosity switch ", name_of(sw), " needs the field alpha (Fields::alpha)"));
+          ViscosityTerm<D, S, AlphaFrom::constant, G>{m, rho, cs, h, nullptr, nullptr, alpha0, beta, vp.eta2});
+    if constexpr (F.velocity_gradients)
+      if (balsara)
+        return with_conductivity(
+            ViscosityTerm<D, S, AlphaFrom::balsara, G>{m, rho, cs, h, nullptr, sc.bal.data(), alpha0, beta, vp.eta2});
+    if (balsara)
+      throw InputError("compute_forces: the Balsara switch needs the fields divv, curlv (Fields::velocity_gradients)");
+    if constexpr (F.alpha) {
+      // beta_ij = beta alpha_ij/alpha_max when beta follows alpha (viscosity.hpp)
+      const bool follows = vp.beta_follows_alpha;
+      return with_conductivity(
+          ViscosityTerm<D, S, AlphaFrom::per_particle, G>{m, rho, cs, h, p.alpha.data(), nullptr, alpha0,
+                                                          follows ? S(0) : beta, vp.eta2,
+                                                          follows && alpha0 > S(0) ? beta / alpha0 : S(0)});
+    }
+    throw InputError(
+        message("compute_forces: viscosity switch ", name_of(sw), " needs the field alpha (Fields::alpha)"));
+  };
+  if (iad) return with_gradients.template operator()<Gradients::iad>(IadGradient<Kernel>{sc.C.data()});
+  with_gradients.template operator()<Gradients::standard>(NoTerm{});
 }
 
 }  // namespace sph

@@ -8,6 +8,11 @@
 // Both kernel gradients point along r_ij, so each pair force is central and antisymmetric:
 // linear and angular momentum are conserved by construction.
 //
+// With Gradients::iad (physics/iad.hpp) grad_i W_ij(h_i) and grad_i W_ij(h_j) become the IAD
+// vectors Pair::Ai and Pair::Aj, and P = p/rho^2 (Parameters::physics.gradients):
+//   D v_i/Dt = - sum_j m_j [ P_i A_ij(h_i) + P_j C_j (r_j - r_i) W_ij(h_j) ],
+// a pair force that is antisymmetric but not central.
+//
 // PressureTerm (a pair term, physics/pair_pass.hpp) applies this with the pressure work of
 // energy.hpp, and gives the pair's signal velocity for the Courant condition (viscosity.hpp).
 #include <algorithm>
@@ -35,9 +40,10 @@ S pressure_over_rho2(S p, S rho, S omega) {
 
 /// The pressure force and pressure work of a pair, and its signal velocity
 ///   v_sig,ij = c_i + c_j - beta min(0, w_ij) (at least 2 c_i per particle).
-/// Reads P = p/(Omega rho^2) (the pass's work array), m, c.
-template <int D, class S>
+/// Reads P = p/(Omega rho^2) (the pass's work array; p/rho^2 with IAD), m, c.
+template <int D, class S, Gradients G = Gradients::standard>
 struct PressureTerm {
+  static constexpr bool non_central = G == Gradients::iad;
   const S *Pp, *m, *cs;
   EnergyForm form;
   S beta;  ///< the viscosity's beta in v_sig (Monaghan 1997)
@@ -48,9 +54,22 @@ struct PressureTerm {
   Own own(std::size_t i) const { return {Pp[i], cs[i]}; }
   void pair(const Own& i, const Pair<D, S>& g, PairSum<D, S>& out) const {
     const S mj = m[g.j], Pj = Pp[g.j];
-    out.f += pressure_force(mj, i.P, Pj, g.dWi, g.dWj);
-    out.du += form == EnergyForm::asymmetric ? pressure_heating_asymmetric(mj, i.P, g.dWi, g.w)
-                                             : pressure_heating_symmetric(mj, i.P, Pj, g.dWi, g.dWj, g.w);
+    if constexpr (G == Gradients::iad) {
+      // the same equations with dW/dr(h) r_ij/|r_ij| -> A: the force -m_j (P_i Ai + P_j Aj), the
+      // work 1/2 m_j (P_i Ai + P_j Aj) . v_ij or m_j P_i Ai . v_ij (energy.hpp)
+      S wi = 0, wj = 0;
+      for (int d = 0; d < D; ++d) {
+        out.fv[d] -= mj * (i.P * g.Ai[d] + Pj * g.Aj[d]);
+        wi += g.Ai[d] * g.vij[d];
+        wj += g.Aj[d] * g.vij[d];
+      }
+      out.du += form == EnergyForm::asymmetric ? pressure_heating_asymmetric(mj, i.P, S(1), wi)
+                                               : S(0.5) * mj * (i.P * wi + Pj * wj);
+    } else {
+      out.f += pressure_force(mj, i.P, Pj, g.dWi, g.dWj);
+      out.du += form == EnergyForm::asymmetric ? pressure_heating_asymmetric(mj, i.P, g.dWi, g.w)
+                                               : pressure_heating_symmetric(mj, i.P, Pj, g.dWi, g.dWj, g.w);
+    }
     out.vsig = std::max(out.vsig, signal_velocity(i.c, cs[g.j], g.w, beta));
   }
   void finish(const Own& i, std::size_t, ParticleSum<D, S>& sum) const { sum.vsig = std::max(S(2) * i.c, sum.vsig); }

@@ -36,12 +36,27 @@ constexpr std::string_view name_of(ViscositySwitch s) {
   return "?";
 }
 
+/// How the force pass estimates gradients.
+enum class Gradients {
+  standard,  ///< the kernel gradient grad_i W_ij (momentum.hpp)
+  iad,       ///< the integral approach, A_ij = C_i (r_j - r_i) W_ij (Garcia-Senz et al. 2012; iad.hpp)
+};
+
+constexpr std::string_view name_of(Gradients g) {
+  switch (g) {
+    case Gradients::standard: return "standard";
+    case Gradients::iad: return "iad";
+  }
+  return "?";
+}
+
 struct Physics {
   DensityMethod density = DensityMethod::summation;
   bool adaptive_h = true;  ///< h = eta (m/rho)^(1/D); false: h stays as given
   bool viscosity = true;   ///< Monaghan (1992) artificial viscosity (viscosity.hpp)
   ViscositySwitch viscosity_switch = ViscositySwitch::none;
   EnergyForm energy = EnergyForm::symmetric;
+  Gradients gradients = Gradients::standard;  ///< of the pressure and viscosity forces
   // Conductivity and XSPH are on when their coefficient is: ForceParams::conductivity.alpha_u > 0,
   // ForceParams::xsph.epsilon > 0.
 

@@ -10,6 +10,11 @@
 //                                                           the pair equation: adds into out
 //   void finish(const Own& i, std::size_t i, ParticleSum<D, S>& sum) const;
 //                                                           adds into i's totals after its pairs
+//   void geometry(const Own& i, Pair<D, S>& g) const;      fills a part of the pair's geometry
+//                                                           (Pair::Ai, Aj: physics/iad.hpp) before
+//                                                           any term's pair function runs
+//   static constexpr bool non_central = true;             it adds PairSum::fv (a force not along
+//                                                           r_ij); without it the pass ignores fv
 // and reads j's fields from the store by g.j. A term that reads nothing of i may leave out Own and
 // write pair(g, out) and finish(i, sum). Terms that need the store get it from
 // `bind(const P& p) const`, which returns the term to use for this pass (the engine's terms are
@@ -45,6 +50,9 @@ struct Pair {
   S w;        ///< v_ij . rhat
   S hinv_i, hinv_j;
   S dWi, dWj;  ///< dW/dr(r, h_i), dW/dr(r, h_j)
+  /// The IAD replacements of grad_i W_ij(h_i) and grad_i W_ij(h_j) (physics/iad.hpp); set only
+  /// when a term of the pass has a geometry function that fills them.
+  S Ai[D], Aj[D];
 };
 
 /// What the terms of one pair add up to: the radial acceleration coefficient (a_i += f rhat),
@@ -53,6 +61,7 @@ template <int D, class S>
 struct PairSum {
   S f = 0, du = 0, vsig = 0;
   S drift[D] = {};
+  S fv[D] = {};  ///< an acceleration not along r_ij (a term with non_central = true)
 };
 
 /// Particle i's totals after its pairs; finish functions add into them before they are stored
@@ -79,6 +88,15 @@ template <class T, class O, class G, class Out>
 void pair_of(const T& t, const O& o, const G& g, Out& out) {
   if constexpr (requires { t.pair(o, g, out); }) t.pair(o, g, out);
   else if constexpr (requires { t.pair(g, out); }) t.pair(g, out);  // a term that reads nothing of i
+}
+template <class T, class O, class G>
+void geometry_of(const T& t, const O& o, G& g) {
+  if constexpr (requires { t.geometry(o, g); }) t.geometry(o, g);
+}
+template <class T>
+constexpr bool non_central_of() {
+  if constexpr (requires { T::non_central; }) return T::non_central;
+  else return false;
 }
 template <class T, class O, class Sum>
 void finish_of(const T& t, const O& o, std::size_t i, Sum& s) {
@@ -122,6 +140,7 @@ void pair_pass(P& p, const Finder& finder, const ParticleSet& active, WorkVector
   constexpr int D = P::dim;
   using shape = typename Kernel::shape;
   constexpr bool energy = P::fields.energy, xsph = P::fields.xsph;
+  constexpr bool non_central = (detail::non_central_of<T>() || ...);
   const std::size_t n = p.size();
   active.check(n, "pair_pass");
   vsig.resize(n);
@@ -161,6 +180,7 @@ void pair_pass(P& p, const Finder& finder, const ParticleSet& active, WorkVector
       g.dWj = Kernel::dW_norm(g.hinv_j) * shape::df(g.r * g.hinv_j);
       PairSum<D, S> o;
       [&]<std::size_t... I>(std::index_sequence<I...>) {
+        (detail::geometry_of(std::get<I>(ts), std::get<I>(own), g), ...);
         (detail::pair_of(std::get<I>(ts), std::get<I>(own), g, o), ...);
       }
       (std::index_sequence_for<T...>{});
@@ -168,6 +188,11 @@ void pair_pass(P& p, const Finder& finder, const ParticleSet& active, WorkVector
       a0 += fa * g.rhat[0];
       if constexpr (D > 1) a1 += fa * g.rhat[1];
       if constexpr (D > 2) a2 += fa * g.rhat[2];
+      if constexpr (non_central) {
+        a0 += pair ? o.fv[0] : S(0);
+        if constexpr (D > 1) a1 += pair ? o.fv[1] : S(0);
+        if constexpr (D > 2) a2 += pair ? o.fv[2] : S(0);
+      }
       if constexpr (energy) du_i += pair ? o.du : S(0);
       if constexpr (xsph) {
         x0 += pair ? o.drift[0] : S(0);

@@ -9,9 +9,18 @@
 // gradbar W_ij = (grad W_ij(h_i) + grad W_ij(h_j))/2 (symmetric in i and j, so momentum and
 // total energy stay conserved). alpha_ij = (alpha_i + alpha_j)/2 when a switch (switches.hpp)
 // evolves per-particle alpha, times the mean Balsara factor for that switch.
+// beta is constant, except with the Balsara switch (beta_ij = beta (f_i + f_j)/2) and when
+// ViscosityParams::beta_follows_alpha is set: then beta_ij = beta alpha_ij/alpha_max, the quadratic
+// term switched off with the linear one (Morris & Monaghan 1997, J. Comput. Phys. 136, 41, take
+// beta = 2 alpha; Phantom's v_sig = c + beta |v_ij . r_ij| sits inside the alpha-scaled term,
+// Price et al. 2018, PASA 35, e031). In a shear flow v_ij . r_ij < 0 for half the pairs and
+// mu_ij ~ h |grad v| / c, so a constant beta keeps a quadratic shear viscosity that no switch
+// removes.
 //
 // Signal velocity of the pair for the time step (Monaghan 1997, J. Comput. Phys. 136, 298,
 // with the viscosity's beta):  v_sig,ij = c_i + c_j - beta min(0, v_ij . r_ij/|r_ij|).
+//
+// With Gradients::iad gradbar_i W_ij is (Pair::Ai + Pair::Aj)/2, the IAD vectors (iad.hpp).
 //
 // ViscosityTerm (a pair term, physics/pair_pass.hpp) applies Pi_ij; the switch of a run decides
 // where alpha_ij comes from (AlphaFrom), each reduced to per-particle values before the pass.
@@ -20,15 +29,17 @@
 #include <cstddef>
 
 #include "sph/core/errors.hpp"
+#include "sph/physics/options.hpp"
 #include "sph/physics/pair_pass.hpp"
 
 namespace sph {
 
 template <class S = double>
 struct ViscosityParams {
-  S alpha = S(1);    ///< linear (bulk) coefficient; the maximum alpha when a switch is on
-  S beta = S(2);     ///< quadratic (von Neumann-Richtmyer) coefficient
-  S eta2 = S(0.01);  ///< eta^2 / h^2: keeps mu finite as r -> 0
+  S alpha = S(1);                   ///< linear (bulk) coefficient; the maximum alpha when a switch is on
+  S beta = S(2);                    ///< quadratic (von Neumann-Richtmyer) coefficient
+  S eta2 = S(0.01);                 ///< eta^2 / h^2: keeps mu finite as r -> 0
+  bool beta_follows_alpha = false;  ///< beta_ij = beta alpha_ij/alpha (header comment); false: beta
 
   void validate() const {
     if (!(alpha >= S(0)) || !(beta >= S(0)) || !(eta2 > S(0)) || !std::isfinite(alpha + beta + eta2))
@@ -60,12 +71,14 @@ enum class AlphaFrom {
 
 /// Monaghan (1992) viscosity of a pair, in the momentum and the energy equation.
 /// Reads m, rho, c, h of both particles, and alpha_i (per_particle) or f_i (balsara).
-template <int D, class S, AlphaFrom A>
+template <int D, class S, AlphaFrom A, Gradients G = Gradients::standard>
 struct ViscosityTerm {
+  static constexpr bool non_central = G == Gradients::iad;
   const S *m, *rho, *cs, *h;
   const S* alpha = nullptr;  ///< alpha_i (per_particle)
   const S* bal = nullptr;    ///< Balsara f_i (balsara)
   S alpha0, beta, eta2;
+  S beta_per_alpha = 0;  ///< beta/alpha_max when beta follows alpha (then beta is unused), else 0
 
   struct Own {
     S rho, c, h, alpha, bal;
@@ -78,7 +91,10 @@ struct ViscosityTerm {
     const std::size_t j = g.j;
     const S mj = m[j], rhobar = S(0.5) * (i.rho + rho[j]), dWbar = S(0.5) * (g.dWi + g.dWj);
     S al = alpha0, b = beta;
-    if constexpr (A == AlphaFrom::per_particle) al = S(0.5) * (i.alpha + alpha[j]);
+    if constexpr (A == AlphaFrom::per_particle) {
+      al = S(0.5) * (i.alpha + alpha[j]);
+      b = beta + beta_per_alpha * al;  // one of the two is zero (ViscosityParams::beta_follows_alpha)
+    }
     if constexpr (A == AlphaFrom::balsara) {
       const S f = S(0.5) * (i.bal + bal[j]);
       al *= f;
@@ -86,8 +102,18 @@ struct ViscosityTerm {
     }
     const S Pi =
         monaghan_viscosity(g.w * g.r, g.r2, S(0.5) * (i.h + h[j]), S(0.5) * (i.c + cs[j]), rhobar, al, b, eta2);
-    out.f -= mj * Pi * dWbar;
-    out.du += S(0.5) * mj * Pi * dWbar * g.w;
+    if constexpr (G == Gradients::iad) {
+      S wbar = 0;
+      for (int d = 0; d < D; ++d) {
+        const S Abar = S(0.5) * (g.Ai[d] + g.Aj[d]);
+        out.fv[d] -= mj * Pi * Abar;
+        wbar += Abar * g.vij[d];
+      }
+      out.du += S(0.5) * mj * Pi * wbar;
+    } else {
+      out.f -= mj * Pi * dWbar;
+      out.du += S(0.5) * mj * Pi * dWbar * g.w;
+    }
   }
 };
 

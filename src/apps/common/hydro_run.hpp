@@ -1,8 +1,8 @@
 #pragma once
 // What the SPH example programs (sedov_blast, kelvin_helmholtz, gresho_vortex) share besides
 // cli.hpp and progress.hpp:
-//   - the common flags (--kernel --eta --viscosity --conductivity --xsph --cfl --time-steps --corrector
-//     --t-end --gamma --out --snapshots --threads --restart) and their checks, each failure naming
+//   - the common flags (--kernel --eta --viscosity --gradients --conductivity --xsph --cfl --time-steps
+//     --corrector --t-end --gamma --out --snapshots --threads --restart) and their checks, each failure naming
 //     its flag;
 //   - the choice of scene from them: the kernel (with the dimension) is the one compile-time
 //     choice, each (D, kernel) a scene compiled once in the engine library
@@ -69,9 +69,11 @@ struct HydroFlags {
   std::string kernel = "cubic";
   std::optional<double> eta;  ///< default: per kernel (header comment)
   std::string viscosity = "monaghan";
-  double conductivity = 0;        ///< Price (2008) alpha_u; 0 = off
-  std::string conductivity_text;  ///< as given: a number >= 0, true/on/yes (1) or false/off/no (0)
-  double xsph = 0;                ///< XSPH epsilon; 0 = off
+  std::string gradients = "standard";    ///< standard | iad (Physics::gradients, physics/iad.hpp)
+  std::string viscosity_beta = "fixed";  ///< fixed | switched (ViscosityParams::beta_follows_alpha)
+  double conductivity = 0;               ///< Price (2008) alpha_u; 0 = off
+  std::string conductivity_text;         ///< as given: a number >= 0, true/on/yes (1) or false/off/no (0)
+  double xsph = 0;                       ///< XSPH epsilon; 0 = off
   double cfl = 0.3;
   std::string time_steps = "global";  ///< global | bins (integrate/time_bins.hpp)
   double corrector = 0;               ///< velocity corrector tolerance (TimestepParams; 0 = off)
@@ -103,6 +105,16 @@ inline void add_hydro_flags(CommandLine& cl, HydroFlags& f, const std::string& p
          "artificial viscosity: off | monaghan (alpha = 1, beta = 2) | switch (Cullen & Dehnen 2010) | balsara | "
          "morris-monaghan | cullen-dehnen")
       .choices({"off", "monaghan", "switch", "balsara", "morris-monaghan", "cullen-dehnen"})
+      .show_default();
+  cl.add("--gradients", f.gradients,
+         "gradient estimate of the pressure and viscosity forces: standard (kernel gradient) | iad (integral "
+         "approach, Garcia-Senz et al. 2012)")
+      .choices({"standard", "iad"})
+      .show_default();
+  cl.add("--viscosity-beta", f.viscosity_beta,
+         "the quadratic viscosity term with a switch: fixed (beta = 2) | switched (beta_ij = 2 alpha_ij/alpha_max, "
+         "off in shear flows with the linear term)")
+      .choices({"fixed", "switched"})
       .show_default();
   cl.add("--conductivity", f.conductivity_text,
          message("Price (2008) artificial conductivity: alpha_u >= 0, or true (1) / false (0); the flag "
@@ -200,7 +212,7 @@ decltype(auto) with_kernel(const HydroFlags& f, Fn&& fn) {
 /// The scheme the flags choose. `base` holds what the program fixes (density method, energy
 /// form, and the switch "--viscosity switch" means: base.viscosity_switch when it names one,
 /// else Cullen & Dehnen); --viscosity off | monaghan | switch | balsara | morris-monaghan |
-/// cullen-dehnen picks the viscosity.
+/// cullen-dehnen picks the viscosity, --gradients standard | iad the gradient estimate.
 inline Physics physics_of(const HydroFlags& f, Physics base) {
   Physics ph = base;
   ph.viscosity = f.viscosity != "off";
@@ -211,6 +223,8 @@ inline Physics physics_of(const HydroFlags& f, Physics base) {
   else if (f.viscosity == "balsara") ph.viscosity_switch = ViscositySwitch::balsara;
   else if (f.viscosity == "morris-monaghan") ph.viscosity_switch = ViscositySwitch::morris_monaghan;
   else if (f.viscosity == "cullen-dehnen") ph.viscosity_switch = ViscositySwitch::cullen_dehnen;
+  if (f.gradients == "iad") ph.gradients = Gradients::iad;
+  else if (f.gradients == "standard") ph.gradients = Gradients::standard;
   return ph;
 }
 
@@ -225,6 +239,7 @@ Parameters<Scene> make_parameters(const HydroFlags& f, Physics base) {
   prm.time.velocity_tolerance = f.corrector;
   prm.force.conductivity.alpha_u = f.conductivity;
   prm.force.xsph.epsilon = f.xsph;
+  prm.force.viscosity.beta_follows_alpha = f.viscosity_beta == "switched";
   return prm;
 }
 
@@ -243,10 +258,12 @@ template <class Scene>
 void print_scene(const char* program, const HydroFlags& f, std::size_t n) {
   using P = typename Scene::Particles;
   const std::size_t b = P::bytes_per_particle();
-  std::printf("%s: %zu particles, %d-D, kernel %s (eta %.3g), viscosity %s, conductivity %s, XSPH %s, %d thread(s)\n",
-              program, n, Scene::dim, Scene::Kernel::name, f.eta_value(), f.viscosity.c_str(),
-              f.conductivity > 0 ? message("alpha_u = ", f.conductivity).c_str() : "off",
-              f.xsph > 0 ? message("eps = ", f.xsph).c_str() : "off", threads_in_use());
+  std::printf(
+      "%s: %zu particles, %d-D, kernel %s (eta %.3g), viscosity %s, gradients %s, conductivity %s, XSPH %s, %d "
+      "thread(s)\n",
+      program, n, Scene::dim, Scene::Kernel::name, f.eta_value(), f.viscosity.c_str(), f.gradients.c_str(),
+      f.conductivity > 0 ? message("alpha_u = ", f.conductivity).c_str() : "off",
+      f.xsph > 0 ? message("eps = ", f.xsph).c_str() : "off", threads_in_use());
   std::printf("memory: %zu bytes per particle in the store, %.3g MB for %zu particles (fields: %s)\n", b,
               double(b) * double(n) / 1e6, n, field_names<P>().c_str());
 }
@@ -258,11 +275,17 @@ void print_scene(const char* program, const HydroFlags& f, std::size_t n) {
 template <class Scene>
 std::map<std::string, std::string> physics_flags(const HydroFlags& f) {
   auto num = [](double v) { return message(v); };  // 17 significant digits
-  return {{"Flags:--kernel", Scene::Kernel::name}, {"Flags:--eta", num(f.eta_value())},
-          {"Flags:--viscosity", f.viscosity},      {"Flags:--conductivity", num(f.conductivity)},
-          {"Flags:--xsph", num(f.xsph)},           {"Flags:--cfl", num(f.cfl)},
-          {"Flags:--gamma", num(f.gamma)},         {"Flags:--time-steps", f.time_steps},
-          {"Flags:--corrector", num(f.corrector)}};
+  return {{"Flags:--kernel", Scene::Kernel::name},
+          {"Flags:--eta", num(f.eta_value())},
+          {"Flags:--viscosity", f.viscosity},
+          {"Flags:--conductivity", num(f.conductivity)},
+          {"Flags:--xsph", num(f.xsph)},
+          {"Flags:--cfl", num(f.cfl)},
+          {"Flags:--gamma", num(f.gamma)},
+          {"Flags:--time-steps", f.time_steps},
+          {"Flags:--corrector", num(f.corrector)},
+          {"Flags:--gradients", f.gradients},
+          {"Flags:--viscosity-beta", f.viscosity_beta}};
 }
 
 /// What a snapshot records besides the Simulation (which gives the kernel, gamma, eta, viscosity,
