@@ -61,6 +61,25 @@ P disordered(std::size_t n, unsigned seed) {
   return p;
 }
 
+/// A square lattice of side x side particles in the unit box, each moved at random by up to 0.4
+/// spacings per axis, with the random velocities, masses and energies of `disordered`. (IAD needs
+/// every particle to have neighbours around it: on a Poisson set a particle may find a tiny-h
+/// root of the density equation with one neighbour, whose moment matrix is singular.)
+template <class P>
+P jittered_lattice(int side, unsigned seed) {
+  static_assert(P::dim == 2);
+  P p = disordered<P>(std::size_t(side) * std::size_t(side), seed);
+  std::mt19937_64 rng(seed + 1000);
+  std::uniform_real_distribution<double> U(-0.4, 0.4);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const auto c = static_cast<Eigen::Index>(i);
+    p.x(0, c) = (double(i % std::size_t(side)) + 0.5 + U(rng)) / side;
+    p.x(1, c) = (double(i / std::size_t(side)) + 0.5 + U(rng)) / side;
+    p.h[i] = 1.2 / side;
+  }
+  return p;
+}
+
 template <class Sc>
 typename Sc::Particles run(int threads, const typename Sc::Particles& p0, const Scheme& sc, int steps,
                            RunState& state) {
@@ -81,10 +100,15 @@ typename Sc::Particles run(int threads, const typename Sc::Particles& p0, const 
 }
 
 template <int D, template <int, class> class K, Scheme sc>
-void check_threads(std::size_t n, unsigned seed) {
+void check_threads(std::size_t n, unsigned seed, int lattice_side = 0) {
   using Sc = SchemeScene<D, K, IdealGas, sc>;
+  if (lattice_side > 0) n = std::size_t(lattice_side) * std::size_t(lattice_side);
   REQUIRE(n >= min_parallel_particles);  // large enough that the loops really run in parallel
-  const auto p0 = disordered<typename Sc::Particles>(n, seed);
+  typename Sc::Particles p0;
+  if constexpr (D == 2)
+    p0 = lattice_side > 0 ? jittered_lattice<typename Sc::Particles>(lattice_side, seed)
+                          : disordered<typename Sc::Particles>(n, seed);
+  else p0 = disordered<typename Sc::Particles>(n, seed);
   RunState s1, s2;
   const auto a = run<Sc>(1, p0, sc, 4, s1);
   const auto b = run<Sc>(2, p0, sc, 4, s2);
@@ -115,11 +139,11 @@ TEST_CASE("1 and 2 threads give bit-identical runs") {
                         .xsph = true};
     check_threads<3, CubicSpline, sc>(5000, 4);
   }
-  SECTION("2-D, octree, IAD gradients, Cullen-Dehnen switch, asymmetric energy, Wendland C4") {
+  SECTION("2-D, octree, jittered lattice, IAD gradients, Cullen-Dehnen switch, asymmetric energy, Wendland C4") {
     constexpr Scheme sc{.physics = {.viscosity_switch = ViscositySwitch::cullen_dehnen,
                                     .energy = EnergyForm::asymmetric,
                                     .gradients = Gradients::iad}};
-    check_threads<2, WendlandC4, sc>(4500, 5);
+    check_threads<2, WendlandC4, sc>(0, 5, 68);
   }
   SECTION("1-D, continuity density, Balsara switch") {
     constexpr Scheme sc{
