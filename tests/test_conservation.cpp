@@ -249,7 +249,7 @@ TEST_CASE("total energy is conserved to 2e-4 through a 3-D Sedov blast on a 16^3
   CHECK(sedov_energy_error(Gradients::standard, 0.2) <= 2e-4);
 }
 
-TEST_CASE("IAD: the same Sedov blast keeps energy to 2e-4 at half the step, the error falling with dt") {
+TEST_CASE("IAD: the same Sedov blast keeps energy to 2e-4 at half the step and the error falls with dt") {
   // The conservative IAD form (physics/iad.hpp) conserves energy exactly in the pair sums
   // (test_iad); what is left is the time integration's error, so it must fall with the step.
   // IAD's forces change more from step to step than the kernel gradient's (the velocity
