@@ -128,8 +128,10 @@ TEST_CASE(
 // L1(rho) from 250 to 500 lies in [0.8, 1.3], and L1(rho) at 500 particles < 0.046, the Godunov
 // scheme's error at 400 cells in test_stability_grid (a Lagrangian method concentrates its
 // particles in the compressed shell).
-TEST_CASE("SPH survives the strong shock of Toro's test 3 and converges at first order",
-          "[stability][sph][strong-shock]") {
+namespace {
+/// Both runs survive, L1(rho) converges at first order; with `below_godunov`, L1(rho) at 500
+/// particles is also below the Godunov scheme's at 400 cells.
+void check_strong_shock(Gradients gradients, bool below_godunov) {
   using Def = scenes::ShockTubeDefaults;
   const analytic::Primitive left{1.0, 0.0, 1000.0}, right{1.0, 0.0, 0.01};
   const double g = 1.4, t = 0.012;
@@ -137,7 +139,9 @@ TEST_CASE("SPH survives the strong shock of Toro's test 3 and converges at first
   std::vector<double> l1;
   for (std::size_t n : {250, 500}) {
     auto tube = Def::tube(left, right, n, g, t);
-    Simulation<Def::Scene> sim(tube.particles, Def::parameters(g), tube.box);
+    auto prm = Def::parameters(g);
+    prm.physics.gradients = gradients;
+    Simulation<Def::Scene> sim(tube.particles, prm, tube.box);
     REQUIRE_NOTHROW(sim.advance_to(t));
     const auto& p = sim.particles();
     const auto e = analytic::riemann_l1(p.x.row(0), p.rho, p.v.row(0), p.p, exact, t, 0.0, -0.4, 0.4);
@@ -149,7 +153,21 @@ TEST_CASE("SPH survives the strong shock of Toro's test 3 and converges at first
   INFO("L1(rho) " << l1[0] << " -> " << l1[1] << ": order " << order);
   CHECK(order >= 0.8);
   CHECK(order <= 1.3);
-  CHECK(l1[1] < 0.046);
+  if (below_godunov) CHECK(l1[1] < 0.046);
+}
+}  // namespace
+
+TEST_CASE("SPH survives the strong shock of Toro's test 3 and converges at first order",
+          "[stability][sph][strong-shock]") {
+  check_strong_shock(Gradients::standard, true);
+}
+
+// With IAD (physics/iad.hpp) the same tube survives and converges at first order, with a larger
+// L1(rho) than the kernel gradient's, above Godunov's at 400 cells (bench/README.md has the
+// figures): the test asserts survival and the order only.
+TEST_CASE("SPH with IAD gradients survives the strong shock of Toro's test 3 and converges at first order",
+          "[stability][sph][strong-shock][iad]") {
+  check_strong_shock(Gradients::iad, false);
 }
 
 }  // namespace test_stability_sph
