@@ -19,6 +19,10 @@
 #include "sph/tree/candidate_filter.hpp"
 #include "sph/tree/octree.hpp"
 
+#if defined(SPH_SIMD_DISPATCH)
+#include <hwy/targets.h>  // HWY_TARGETS, HWY_STATIC_TARGET, SupportedTargets
+#endif
+
 namespace test_simd_targets {
 
 #if defined(SPH_SIMD_DISPATCH)
@@ -132,7 +136,14 @@ TEST_CASE("the neighbour filter gives the oracle's neighbours, with the same bit
   std::string list;
   for (const auto& t : targets) list += t + " ";
   INFO("runnable instruction sets: " << list);
-  CHECK(targets.size() >= 2);  // x86-64 and aarch64 CPUs all run a vector target and the fallback
+  // The binary runs its baseline (HWY_STATIC_TARGET) and any compiled target better than it that
+  // the CPU has (Highway numbers better targets with lower bits). A portable build on any x86-64
+  // or aarch64 CPU with vectors beyond the baseline has at least two; a build for one CPU
+  // (-march=native: the native preset) may have its baseline alone, with nothing to compare.
+  const long long better = static_cast<long long>(hwy::SupportedTargets()) & static_cast<long long>(HWY_TARGETS) &
+                           (static_cast<long long>(HWY_STATIC_TARGET) - 1);
+  if (better != 0) CHECK(targets.size() >= 2);
+  else WARN("the CPU runs no compiled target beyond this build's baseline (-march=native?): nothing to compare");
   for (const bool periodic : {false, true}) {
     same_on_every_target<1, double>(301, periodic, 1);
     same_on_every_target<2, double>(997, periodic, 2);
