@@ -5,13 +5,17 @@ add_library(sph_problems INTERFACE)
 target_include_directories(sph_problems INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sph_problems INTERFACE sph::sph sph_simd)
 
-# One translation unit per dimension (four kernels each), and one of the 3-D scenes with
-# self-gravity, so that two cores build them in parallel.
-add_library(sph_engine STATIC engine/program_scenes_1d.cpp engine/program_scenes_2d.cpp engine/program_scenes_3d.cpp
-                              engine/program_scenes_3d_gravity.cpp)
-target_include_directories(sph_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(sph_engine PUBLIC sph::sph sph_simd PRIVATE sph_warnings)
-sph_use_pch(sph_engine)
+# One library per dimension (four kernels each) and one of the 3-D scenes with self-gravity, so
+# that a program builds only the scenes it runs (sod_shock_tube: 1-D and 3-D) and two cores build
+# them in parallel. sph_engine is all of them.
+foreach(part IN ITEMS 1d 2d 3d 3d_gravity)
+  add_library(sph_engine_${part} STATIC engine/program_scenes_${part}.cpp)
+  target_include_directories(sph_engine_${part} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(sph_engine_${part} PUBLIC sph::sph sph_simd PRIVATE sph_warnings)
+  sph_use_pch(sph_engine_${part})
+endforeach()
+add_library(sph_engine INTERFACE)
+target_link_libraries(sph_engine INTERFACE sph_engine_1d sph_engine_2d sph_engine_3d sph_engine_3d_gravity)
 
 # The parameter files of the `sph` program (src/params, SWIFT's layout) on yaml-cpp.
 find_package(yaml-cpp REQUIRED)

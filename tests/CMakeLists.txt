@@ -22,6 +22,10 @@ set(SPH_TEST_OPT_FLAGS "$<$<CONFIG:Release,RelWithDebInfo,MinSizeRel>:-O1>" CACH
 add_library(sph_catch_main STATIC catch_main.cpp)
 target_link_libraries(sph_catch_main PUBLIC Catch2::Catch2)
 target_compile_options(sph_catch_main PRIVATE ${SPH_TEST_OPT_FLAGS})
+# The scenes several test files run, compiled once (compiled_scenes.hpp says how).
+add_library(sph_test_scenes STATIC compiled_scenes.cpp)
+target_link_libraries(sph_test_scenes PUBLIC sph::sph sph_simd PRIVATE sph_warnings)
+target_compile_options(sph_test_scenes PRIVATE ${SPH_TEST_OPT_FLAGS})
 set(SPH_TEST_UNITY_BATCH_SIZE 6 CACHE STRING "Test files per unity translation unit (0: all in one)")
 
 file(GLOB SPH_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
@@ -93,7 +97,9 @@ endforeach()
 
 foreach(exe IN LISTS _executables)
   add_executable(${exe} ${_sources_${exe}})
-  target_link_libraries(${exe} PRIVATE sph_catch_main sph::sph sph_simd sph_problems sph_engine sph_params sph_warnings)
+  target_link_libraries(${exe} PRIVATE sph_catch_main sph::sph sph_simd sph_problems sph_engine sph_params sph_test_scenes
+                                       sph_warnings)
+  target_compile_options(${exe} PRIVATE -include ${CMAKE_CURRENT_SOURCE_DIR}/compiled_scenes.hpp)
   target_compile_definitions(${exe} PRIVATE
     SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SPH_BINARY_DIR="${PROJECT_BINARY_DIR}")
   target_compile_options(${exe} PRIVATE ${SPH_TEST_OPT_FLAGS})

@@ -23,8 +23,6 @@ using sph::test::Scheme;
 using sph::test::SchemeScene;
 
 namespace {
-template <int D, class S>
-using BF = BruteForce<D, S>;
 
 template <int D>
 constexpr std::array<bool, D> all(bool b) {
@@ -71,7 +69,7 @@ namespace {
 /// 400 random particles in the periodic unit cube, 100 steps: total momentum to 1e-13, mass exact.
 template <Scheme sc>
 void check_momentum_3d() {
-  using Sc = SchemeScene<3, CubicSpline, IdealGas, sc, BF>;
+  using Sc = SchemeScene<3, CubicSpline, IdealGas, sc, BruteForce>;
   Box<3> box;
   box.periodic = all<3>(true);
   const auto p0 = disordered<typename Sc::Particles>(400, 1, 0, 1, 1.0);
@@ -99,7 +97,7 @@ TEST_CASE("total linear momentum is conserved to 1e-13 over 100 steps from a ran
   }
   SECTION("2-D open, Balsara switch, asymmetric energy, Wendland C4") {
     constexpr Scheme sc{.physics = {.viscosity_switch = ViscositySwitch::balsara, .energy = EnergyForm::asymmetric}};
-    using Sc = SchemeScene<2, WendlandC4, IdealGas, sc, BF>;
+    using Sc = SchemeScene<2, WendlandC4, IdealGas, sc, BruteForce>;
     Box<2> box;  // open: large enough that nothing leaves it
     box.lo.setConstant(-5);
     box.hi.setConstant(6);
@@ -149,7 +147,7 @@ P spinning_ball(double dx, unsigned seed) {
 template <template <int, class> class K, template <class> class Eos, Physics ph, int D>
 void check_angular(double dx, unsigned seed) {
   constexpr Scheme sc{.physics = ph};
-  using Sc = SchemeScene<D, K, Eos, sc, BF>;
+  using Sc = SchemeScene<D, K, Eos, sc, BruteForce>;
   Box<D> box;  // open: large enough that nothing leaves it
   box.lo.setConstant(-5);
   box.hi.setConstant(5);

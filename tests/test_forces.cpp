@@ -24,8 +24,6 @@ using sph::test::Scheme;
 using sph::test::SchemeScene;
 
 namespace {
-template <int D, class S>
-using BF = BruteForce<D, S>;
 
 template <int D>
 constexpr std::array<bool, D> all(bool b) {
@@ -55,7 +53,7 @@ P disordered(std::size_t n, unsigned seed, double vscale = 0.3, double lo = 0.0,
 }
 
 /// An ideal-gas scene storing exactly the fields the scheme needs.
-template <int D, template <int, class> class K, Scheme sc, template <int, class> class Finder = BF>
+template <int D, template <int, class> class K, Scheme sc, template <int, class> class Finder = BruteForce>
 using GasScene = SchemeScene<D, K, IdealGas, sc, Finder>;
 
 template <class Scene>
@@ -126,7 +124,7 @@ TEST_CASE("a uniform periodic lattice at rest stays at rest") {
 TEST_CASE("density and forces from the octree loop equal the brute-force loop to 1e-12") {
   SECTION("3-D periodic with Balsara switch, conductivity and XSPH") {
     constexpr Scheme sc{.physics = {.viscosity_switch = ViscositySwitch::balsara}, .conductivity = true, .xsph = true};
-    using A = GasScene<3, CubicSpline, sc, BF>;
+    using A = GasScene<3, CubicSpline, sc, BruteForce>;
     using B = GasScene<3, CubicSpline, sc, Octree>;
     const auto p = disordered<A::Particles>(1500, 1);
     Simulation<A> a(p, params<A>(sc), unit_box<3>(true));
@@ -136,7 +134,7 @@ TEST_CASE("density and forces from the octree loop equal the brute-force loop to
   SECTION("2-D open with Morris-Monaghan switch and the asymmetric energy equation") {
     constexpr Scheme sc{
         .physics = {.viscosity_switch = ViscositySwitch::morris_monaghan, .energy = EnergyForm::asymmetric}};
-    using A = GasScene<2, WendlandC2, sc, BF>;
+    using A = GasScene<2, WendlandC2, sc, BruteForce>;
     using B = GasScene<2, WendlandC2, sc, Octree>;
     const auto p = disordered<A::Particles>(1200, 2);
     Simulation<A> a(p, params<A>(sc), unit_box<2>(false));

@@ -21,8 +21,6 @@ using namespace sph;
 using Catch::Contains;
 
 namespace {
-template <int D, class S>
-using BF = BruteForce<D, S>;
 
 template <class P>
 bool bit_identical(const P& a, const P& b) {
@@ -61,7 +59,7 @@ std::string run_until_failure(Sim& sim, int max_steps) {
   return {};
 }
 
-using Gas1 = Scene<1, double, CubicSpline, IdealGas, Fields{}, BF>;
+using Gas1 = Scene<1, double, CubicSpline, IdealGas, Fields{}, BruteForce>;
 
 Gas1::Particles uniform_gas(int n, double u) {
   Gas1::Particles p(static_cast<std::size_t>(n));
@@ -103,7 +101,7 @@ TEST_CASE("negative internal energy: the notes' energy equation next to a strong
 
 TEST_CASE("non-positive density: the continuity equation under an expansion faster than the step resolves") {
   constexpr Physics ph{.density = DensityMethod::continuity, .viscosity = false};
-  using Cont = Scene<1, double, CubicSpline, IdealGas, fields_for(ph, true), BF>;
+  using Cont = Scene<1, double, CubicSpline, IdealGas, fields_for(ph, true), BruteForce>;
   Cont::Particles p(60);
   for (std::size_t i = 0; i < p.size(); ++i) {
     const double x = (double(i) + 0.5) / 60 - 0.5;
@@ -137,7 +135,7 @@ TEST_CASE("NaN: a non-finite velocity is caught after the step with the particle
 }
 
 TEST_CASE("a particle leaving the box along an open axis is caught after the drift") {
-  using Open = Scene<1, double, CubicSpline, IdealGas, Fields{}, BF>;
+  using Open = Scene<1, double, CubicSpline, IdealGas, Fields{}, BruteForce>;
   Open::Particles p(20);
   for (std::size_t i = 0; i < p.size(); ++i) {
     p.x(0, static_cast<Eigen::Index>(i)) = (double(i) + 0.5) / 20;

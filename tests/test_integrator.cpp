@@ -62,10 +62,8 @@ typename Sc::Particles sound_wave(int n, double amp, double gamma) {
   return p;
 }
 
-template <int D, class S>
-using BF = BruteForce<D, S>;
 constexpr Physics wave_physics{.viscosity = false, .energy = EnergyForm::asymmetric};
-using Wave = Scene<1, double, CubicSpline, IdealGas, fields_for(wave_physics, true), BF>;
+using Wave = Scene<1, double, CubicSpline, IdealGas, fields_for(wave_physics, true), BruteForce>;
 
 Box<1> unit_periodic() {
   Box<1> b;
@@ -87,7 +85,7 @@ TEST_CASE("advance_to lands exactly on the requested times without sliver steps"
 }
 
 TEST_CASE("the first step is the Courant step C h / v_sig with v_sig = 2c for a gas at rest") {
-  using Sc = Scene<3, double, CubicSpline, IdealGas, Fields{}, BF>;
+  using Sc = Scene<3, double, CubicSpline, IdealGas, Fields{}, BruteForce>;
   const int n = 6;
   Sc::Particles p(n * n * n);
   for (int k = 0; k < n * n * n; ++k) {

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "io_test_support.hpp"
@@ -304,6 +305,19 @@ TEST_CASE("unit conversion of a store: km/s, M_sun/kpc^3 and what has no unit", 
   CHECK(meta.box_hi[2] == Approx(4 * kpc).epsilon(1e-14));
   CHECK(meta.time == Approx(3 * kpc / 1e5).epsilon(1e-14));
   CHECK(meta.units == cgs);
+}
+
+TEST_CASE("a file of a set is named BASE.K.hdf5 with K of one to seven digits", "[io]") {
+  // GADGET's and SWIFT's naming of the files of one snapshot (docs/snapshot-format.md).
+  using sph::io::detail::set_member_name;
+  using Named = std::pair<std::string, long long>;
+  CHECK(set_member_name("ics.0.hdf5") == Named{"ics", 0});
+  CHECK(set_member_name("out/snap.v2.0012.hdf5") == Named{"out/snap.v2", 12});
+  CHECK(set_member_name("a.1234567.hdf5") == Named{"a", 1234567});
+  CHECK(set_member_name(".5.hdf5") == Named{"", 5});
+  for (const char* single :
+       {"ics.hdf5", "a.12345678.hdf5", "a..hdf5", "a5.hdf5", "a.5.hdf5.bak", "a.5.h5", "a.-1.hdf5"})
+    CHECK(set_member_name(single) == Named{single, -1});
 }
 
 }  // namespace test_snapshot_io

@@ -1,4 +1,4 @@
-// needs: io cli
+// needs: io cli scenes-3d-gravity
 // The Evrard collapse (Evrard 1988, MNRAS 235, 911): a cold gas sphere M = R = G = 1 of
 // density rho = 1/(2 pi r), u = 0.05, gamma = 5/3, at rest, collapsing under its own gravity
 // (gravity/: kernel softening with the gas's h and its softening-gradient term). Particles on a

@@ -1,4 +1,4 @@
-// needs: io cli
+// needs: io cli scenes-2d
 // The Gresho-Chan vortex in 2-D (Gresho & Chan 1990; Liska & Wendroff 2003): a stationary
 // rotating flow in pressure balance, rho = 1, gamma = 5/3, in the periodic unit square. Prints the
 // L1 error of the azimuthal velocity against the exact (unchanging) profile, the conserved totals

@@ -1,4 +1,4 @@
-// needs: io cli
+// needs: io cli scenes-2d
 // The Kelvin-Helmholtz instability in 2-D with the smooth initial conditions of McNally, Lyra &
 // Passy 2012 (ApJS 201, 18): two shear layers in the periodic unit square, density 1 outside and
 // 2 inside, velocities +-0.5, transition length 0.025, pressure 2.5, gamma = 5/3, seeded with

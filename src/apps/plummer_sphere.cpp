@@ -1,4 +1,4 @@
-// needs: io cli
+// needs: io cli scenes-3d-gravity
 // A Plummer sphere of collisionless particles in equilibrium (Henon units: G = M = 1,
 // E = -1/4, scale a = 3 pi/16; Aarseth, Henon & Wielen 1974, A&A 37, 183), self-gravity on the
 // octree with a Plummer-equivalent softening epsilon (gravity/). The velocities of the sample
@@ -16,13 +16,16 @@
 #include <fstream>
 
 #include "common/gravity_run.hpp"
+#include "engine/program_scenes.hpp"
 #include "problems/plummer.hpp"
 
 namespace {
 
 using namespace sph;
 using namespace sph::examples;
-using GravityScene = sph::Scene<3, double, CubicSpline, IdealGas, Fields{.gravity = true}>;
+// The engine library's compiled gravity scene (src/engine): with no gas particles its hydro
+// fields stay empty.
+using GravityScene = programs::ProgramGravityScene<CubicSpline>;
 const std::string program = "plummer_sphere";
 
 std::array<double, 3> lagrangian(const Collisionless<double>& s) {

@@ -1,4 +1,4 @@
-// needs: io cli
+// needs: io cli scenes-2d scenes-3d
 // The Sedov-Taylor point blast (PHYSICS.md; Sedov 1959; Kamm & Timmes 2007): E = 1 released at the
 // centre of a cold uniform gas rho0 = 1 (gamma = 5/3) filling the periodic unit box centred on
 // (0.5, 0.5[, 0.5]). Prints the measured shock radius against R(t) = xi0 (E t^2/rho0)^(1/(D+2)),

@@ -1,4 +1,4 @@
-// needs: io cli
+// needs: io cli scenes-1d scenes-3d
 // sod_shock_tube: the Sod shock tube, or any Riemann problem, in 1-D or 3-D with SPH. Prints the
 // L1 errors of rho, v and p against the exact Riemann solution (analytic/riemann.hpp) over
 // -0.4 <= x <= 0.4 as a table and one JSON line, and writes HDF5 snapshots with their restart

@@ -1,4 +1,4 @@
-// needs: io cli params
+// needs: io cli params scenes-1d scenes-2d scenes-3d scenes-3d-gravity
 // sph: run any problem from a parameter file and an initial-condition file, without writing C++.
 //
 //   sph ic sod --out sod.hdf5                  write the initial conditions of a built-in scene

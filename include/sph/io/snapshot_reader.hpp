@@ -29,7 +29,6 @@
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
-#include <regex>
 #include <string>
 #include <string_view>
 #include <type_traits>
@@ -365,11 +364,15 @@ P read_file(const std::filesystem::path& file, SnapshotMeta* meta_out, RunState*
 
 /// BASE and K of a file named BASE.K.hdf5; K = -1 when the name is not of that form.
 inline std::pair<std::string, long long> set_member_name(const std::filesystem::path& file) {
-  static const std::regex form(R"(^(.*)\.([0-9]{1,7})\.hdf5$)");
-  std::smatch m;
   const std::string s = file.string();
-  if (!std::regex_match(s, m, form)) return {s, -1};
-  return {m[1].str(), std::stoll(m[2].str())};
+  constexpr std::string_view suffix = ".hdf5";
+  if (!s.ends_with(suffix)) return {s, -1};
+  const std::size_t end = s.size() - suffix.size();  // one past K
+  std::size_t begin = end;                           // first digit of K
+  while (begin > 0 && end - begin < 8 && s[begin - 1] >= '0' && s[begin - 1] <= '9') --begin;
+  const std::size_t digits = end - begin;
+  if (digits < 1 || digits > 7 || begin == 0 || s[begin - 1] != '.') return {s, -1};
+  return {s.substr(0, begin - 1), std::stoll(s.substr(begin, digits))};
 }
 
 }  // namespace detail
