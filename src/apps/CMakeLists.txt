@@ -2,8 +2,9 @@
 # (and sph::io, the command line or the parameter files when the source contains the line
 #  // needs: io cli params).
 # The same line names the compiled engine scenes (src/engine) a program runs: scenes-1d scenes-2d
-# scenes-3d scenes-3d-gravity. A program builds only the scenes it names, so that
-# `scripts/bootstrap.sh run` compiles no more than the default Sod run needs.
+# scenes-3d scenes-3d-gravity (with io, also their compiled snapshot I/O: engine/program_io.hpp).
+# A program builds only the scenes it names, so that `scripts/bootstrap.sh run` compiles no more
+# than the default Sod run needs.
 # The programs land in <build>/bin.
 
 # The command line of the programs and benches (common/command_line.hpp): CLI11 compiled once.
@@ -33,8 +34,11 @@ foreach(src IN LISTS _sources)
   set(engine_parts)
   foreach(part IN ITEMS 1d 2d 3d 3d-gravity)
     if("scenes-${part}" IN_LIST needs)
-      string(REPLACE "-" "_" lib "sph_engine_${part}")
-      list(APPEND engine_parts ${lib})
+      string(REPLACE "-" "_" lib "${part}")
+      list(APPEND engine_parts sph_engine_${lib})
+      if("io" IN_LIST needs)
+        list(APPEND engine_parts sph_engine_io_${lib})
+      endif()
     endif()
   endforeach()
   target_link_libraries(${target} PRIVATE sph_problems ${engine_parts})

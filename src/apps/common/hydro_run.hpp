@@ -40,6 +40,7 @@
 #include <vector>
 
 #include "cli.hpp"
+#include "engine/program_io.hpp"
 #include "engine/program_scenes.hpp"
 #include "progress.hpp"
 #include "sph/core/errors.hpp"
