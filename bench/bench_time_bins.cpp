@@ -10,6 +10,13 @@
 //
 //   bench_time_bins [--problem sedov] [--n 32,64] [--t-end 0.05] [--threads 2] [--corrector 0]
 //   bench_time_bins --problem evrard --n 10000 --t-end 0.8 --threads 2
+//   bench_time_bins --problem evrard --n 1000 --modes bins --cfl 0.15 --limiter 2 --syncs 4
+//
+// The step choices can be varied for accuracy studies (bench/README.md, individual time steps):
+// --cfl (C_cour, default 0.3), --limiter (the bins' limiter factor, default 4), --dt-max, --eta
+// (evrard: the gravitational step factor, default the program's), --syncs K (advance to t_end in
+// K equal parts, every particle synchronised at each, as at output times; default 1), --modes
+// (global, bins or both).
 //
 // Per run one JSON line: n, N, time_steps, steps, particle_updates, wall_s, us_per_update,
 // E_error (and R_shock, L1_rho for the Sedov blast); per n one line with the ratios global / bins
@@ -19,6 +26,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -47,7 +55,28 @@ struct Figures {
   double wall = 0, R = 0, L1 = 0, E_error = 0;
 };
 
-Figures run(int n, double t_end, TimeStepping mode, double corrector) {
+/// The step choices of a run (the flags of main).
+struct Choices {
+  double corrector = 0, cfl = 0.3, limiter = 4, dt_max = std::numeric_limits<double>::infinity();
+  std::optional<double> eta;
+  int syncs = 1;
+  template <class S>
+  void apply(TimestepParams<S>& t, TimeStepping mode) const {
+    t.courant = cfl;
+    t.velocity_tolerance = corrector;
+    t.limiter = limiter;
+    t.dt_max = dt_max;
+    t.stepping = mode;
+  }
+};
+
+/// Advance to t_end in `syncs` equal parts (each end a synchronisation point).
+template <class Sim>
+void advance(Sim& sim, double t_end, int syncs) {
+  for (int k = 1; k <= syncs; ++k) sim.advance_to(k == syncs ? t_end : t_end * k / syncs);
+}
+
+Figures run(int n, double t_end, TimeStepping mode, const Choices& ch) {
   Box<3, double> box;
   box.lo.setZero();
   box.hi.setOnes();
@@ -57,15 +86,13 @@ Figures run(int n, double t_end, TimeStepping mode, double corrector) {
   prm.physics = Physics{.energy = EnergyForm::asymmetric};
   prm.eos.gamma = 5.0 / 3.0;
   prm.h.eta = 1.8;
-  prm.time.courant = 0.3;
-  prm.time.velocity_tolerance = corrector;
-  prm.time.stepping = mode;
+  ch.apply(prm.time, mode);
   auto blast = scenes::sedov_blast<Scene>(ics::cubic_lattice<3, double>(box, n), box, setup, prm.eos, 1.8);
   const double e0 = blast.total_energy;
   const auto t0 = std::chrono::steady_clock::now();
   Simulation<Scene> sim(std::move(blast.particles), prm, box);
   const long long u0 = sim.state().particle_updates;
-  sim.advance_to(t_end);
+  advance(sim, t_end, ch.syncs);
   Figures f;
   f.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   f.steps = sim.state().step;
@@ -84,17 +111,18 @@ Figures run(int n, double t_end, TimeStepping mode, double corrector) {
 // prediction) and set-up (problems/evrard.hpp).
 using GravityScene = programs::ProgramGravityScene<CubicSpline>;
 
-Figures run_evrard(int n, double t_end, TimeStepping mode) {
+Figures run_evrard(int n, double t_end, TimeStepping mode, const Choices& ch) {
   Parameters<GravityScene> prm;
   prm.physics.energy = EnergyForm::asymmetric;
-  prm.time.stepping = mode;
+  ch.apply(prm.time, mode);
+  if (ch.eta) prm.gravity.eta = *ch.eta;
   auto gas = scenes::evrard_gas<GravityScene>(std::size_t(n), prm.h.eta);
   const Box<3, double> box = scenes::evrard_box();
   const auto t0 = std::chrono::steady_clock::now();
   Simulation<GravityScene> sim(std::move(gas), Collisionless<double>{}, prm, box);
   const double e0 = sim.totals().total_energy();
   const long long u0 = sim.state().particle_updates;
-  sim.advance_to(t_end);
+  advance(sim, t_end, ch.syncs);
   Figures f;
   f.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   f.steps = sim.state().step;
@@ -116,15 +144,21 @@ std::vector<int> parse_ints(const std::string& s) {
 
 int main(int argc, char** argv) {
   sph::examples::CommandLine cl{"Sedov 3-D with global steps against time bins", "bench_time_bins"};
-  std::string problem = "sedov", ns;
+  std::string problem = "sedov", ns, modes = "global,bins";
   std::optional<double> t_end_flag;
-  double corrector = 0;
+  Choices ch;
   int threads = 0;
   cl.add("--problem", problem, "sedov or evrard").choices({"sedov", "evrard"}).show_default();
   cl.add("--n", ns, "comma separated: particles per side (sedov, default 32,64) or in all (evrard, default 10000)");
   cl.add("--t-end", t_end_flag, "end time (default 0.05 sedov, 0.8 evrard)").positive();
   cl.add("--threads", threads, "OpenMP threads (0: the default)");
-  cl.add("--corrector", corrector, "velocity corrector tolerance (0: off, the example's default)");
+  cl.add("--corrector", ch.corrector, "velocity corrector tolerance (0: off, the example's default)");
+  cl.add("--cfl", ch.cfl, "Courant factor C_cour").range(1e-6, 1.0).show_default();
+  cl.add("--limiter", ch.limiter, "the bins' limiter factor (0: off, else >= 2)").show_default();
+  cl.add("--dt-max", ch.dt_max, "largest step").positive();
+  cl.add("--eta", ch.eta, "evrard: gravitational step factor (default: the program's)").positive();
+  cl.add("--syncs", ch.syncs, "synchronisation points: advance to t-end in this many equal parts").range(1, 1000000);
+  cl.add("--modes", modes, "global, bins or both").choices({"global", "bins", "global,bins"}).show_default();
   if (auto exit_code = cl.parse(argc, argv)) return *exit_code;
 #ifdef _OPENMP
   if (threads > 0) omp_set_num_threads(threads);
@@ -135,9 +169,12 @@ int main(int argc, char** argv) {
   try {
     for (int n : parse_ints(ns)) {
       Figures g, b;
-      for (TimeStepping mode : {TimeStepping::global, TimeStepping::bins}) {
+      std::vector<TimeStepping> run_modes;
+      if (modes != "bins") run_modes.push_back(TimeStepping::global);
+      if (modes != "global") run_modes.push_back(TimeStepping::bins);
+      for (TimeStepping mode : run_modes) {
         if (evrard) {
-          const Figures f = run_evrard(n, t_end, mode);
+          const Figures f = run_evrard(n, t_end, mode, ch);
           std::printf(
               "{\"bench\": \"time_bins_evrard\", \"n\": %d, \"N\": %lld, \"time_steps\": \"%s\", \"t\": %g, "
               "\"steps\": %lld, \"particle_updates\": %lld, \"wall_s\": %.4g, \"us_per_update\": %.4g, "
@@ -147,7 +184,7 @@ int main(int argc, char** argv) {
           (mode == TimeStepping::global ? g : b) = f;
           continue;
         }
-        const Figures f = run(n, t_end, mode, corrector);
+        const Figures f = run(n, t_end, mode, ch);
         std::printf(
             "{\"bench\": \"time_bins\", \"n\": %d, \"N\": %lld, \"time_steps\": \"%s\", \"t\": %g, \"steps\": %lld, "
             "\"particle_updates\": %lld, \"wall_s\": %.4g, \"us_per_update\": %.4g, \"R_shock\": %.6g, "
@@ -157,6 +194,7 @@ int main(int argc, char** argv) {
         std::fflush(stdout);
         (mode == TimeStepping::global ? g : b) = f;
       }
+      if (run_modes.size() < 2) continue;
       if (evrard) {
         std::printf(
             "{\"bench\": \"time_bins_evrard_ratio\", \"n\": %d, \"updates_global_over_bins\": %.4g, "
@@ -169,6 +207,9 @@ int main(int argc, char** argv) {
           "\"wall_global_over_bins\": %.4g, \"R_rel_diff\": %.3e, \"L1_rel_diff\": %.3e}\n",
           n, double(g.updates) / double(b.updates), g.wall / b.wall, b.R / g.R - 1, b.L1 / g.L1 - 1);
     }
+  } catch (const sph::InputError& e) {
+    std::fprintf(stderr, "bench_time_bins: error: %s\n", e.what());
+    return 2;
   } catch (const sph::Error& e) {
     std::fprintf(stderr, "bench_time_bins: %s\n", e.what());
     return 3;

@@ -691,10 +691,16 @@ template <class Scene>
 void Simulation<Scene>::density_pass(bool initial, S predict_dt, const ParticleSet& active, const S* dt_each) {
   const bool continuity = prm_.physics.density == DensityMethod::continuity;
   // time bins: div v also predicts the density and h of inactive particles (predict_density)
-  const bool gradients = prm_.physics.needs_velocity_gradients() || continuity || (time_bins() && F.velocity_gradients);
-  auto rates = [this, continuity, gradients](Index i, const auto& cache, S h) {
+  const bool full = prm_.physics.needs_velocity_gradients() || continuity;
+  const bool gradients = full || (time_bins() && F.velocity_gradients);
+  auto rates = [this, continuity, gradients, full](Index i, const auto& cache, S h) {
     if (continuity) p_.omega[i] = S(1);
     if (!gradients) return;
+    if constexpr (F.velocity_gradients)
+      if (!full) {  // time bins only: div v, not the curl nothing reads
+        p_.divv[i] = velocity_gradient_sums<Kernel, false>(cache, p_.v.data(), i, h).divergence(p_.omega[i], p_.rho[i]);
+        return;
+      }
     const auto vg = velocity_gradient_sums<Kernel>(cache, p_.v.data(), i, h);
     if constexpr (F.velocity_gradients) {
       p_.divv[i] = vg.divergence(p_.omega[i], p_.rho[i]);

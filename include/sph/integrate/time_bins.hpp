@@ -49,6 +49,9 @@ using IntegerTime = std::int64_t;
 /// Bins 0 .. time_bin_depth: a synchronisation interval is 2^time_bin_depth ticks.
 inline constexpr int time_bin_depth = 56;
 inline constexpr IntegerTime time_line_ticks = IntegerTime(1) << time_bin_depth;
+/// One tick as a fraction of the interval, 2^-time_bin_depth: multiplying by a power of two is
+/// exact, so tick counts become times by a multiplication (not ldexp per particle).
+inline constexpr double tick_fraction = 1.0 / double(time_line_ticks);
 
 /// Ticks of one step in bin b.
 constexpr IntegerTime bin_ticks(int b) { return IntegerTime(1) << (time_bin_depth - b); }
@@ -58,18 +61,22 @@ struct TimeLine {
   double t_begin = 0, length = 0, t_end = 0;
   /// The time of tick ti (t_end exactly at the last tick).
   double time_at(IntegerTime ti) const {
-    return ti >= time_line_ticks ? t_end : t_begin + length * std::ldexp(double(ti), -time_bin_depth);
+    return ti >= time_line_ticks ? t_end : t_begin + length * (double(ti) * tick_fraction);
   }
   /// The length in time of b - a ticks.
-  double span(IntegerTime a, IntegerTime b) const { return length * std::ldexp(double(b - a), -time_bin_depth); }
+  double span(IntegerTime a, IntegerTime b) const { return length * (double(b - a) * tick_fraction); }
 };
 
 /// The largest step on `line` that starts at tick `now`, does not exceed dt, and whose bin's
 /// boundaries include `now`: the bin b >= 0 (-1 if even the smallest bin exceeds dt).
 inline int bin_for(double dt, const TimeLine& line, IntegerTime now) {
   int b = 0;
-  while (b < time_bin_depth && std::ldexp(line.length, -b) > dt) ++b;
-  if (std::ldexp(line.length, -b) > dt) return -1;
+  double step = line.length;  // length 2^-b: halving is exact
+  while (b < time_bin_depth && step > dt) {
+    step *= 0.5;
+    ++b;
+  }
+  if (step > dt) return -1;
   while (now % bin_ticks(b) != 0) ++b;  // ends at b = time_bin_depth (one tick) at the latest
   return b;
 }
@@ -196,7 +203,7 @@ void predict_bins(P& p, const TimeBins<D, S>& b, KickRates r) {
     const auto i = static_cast<std::size_t>(ii);
     const auto c = static_cast<Eigen::Index>(i);
     // t_now - t_mid = (2 now - begin - end)/2 ticks
-    const S d = S(b.line.length * std::ldexp(double(2 * b.now - b.begin[i] - b.end[i]), -time_bin_depth - 1));
+    const S d = S(b.line.length * (double(2 * b.now - b.begin[i] - b.end[i]) * (0.5 * tick_fraction)));
     p.v.col(c) = b.v_half.col(c) + d * p.a.col(c);
     if constexpr (F.energy) p.u[i] = b.u_half[i] + d * p.du[i];
     if constexpr (F.alpha && F.alpha_rate)

@@ -28,7 +28,8 @@ struct VelocityGradient {
 /// over particle i's neighbours in a cache (smoothing_length.hpp's NeighbourCache: j, r_ij, r^2,
 /// r, m_j) that lie within support * h_i, i itself excluded, with v_ij = v_i - v_j from v (D x N,
 /// column-major). One loop over the cache, written out per component so that it vectorises.
-template <class Kernel, class Cache, class S>
+/// With_curl = false: the divergence sum only (curl left zero), for a caller that needs div v alone.
+template <class Kernel, bool With_curl = true, class Cache, class S>
 VelocityGradient<Kernel::dim, S> velocity_gradient_sums(const Cache& c, const S* v, Index i, S h) {
   constexpr int D = Kernel::dim;
   using shape = typename Kernel::shape;
@@ -57,8 +58,8 @@ VelocityGradient<Kernel::dim, S> velocity_gradient_sums(const Cache& c, const S*
     S dot = 0;
     for (int d = 0; d < D; ++d) dot += vij[d] * gw[d];
     dv += mj * dot;
-    if constexpr (D == 2) c2 += mj * (vij[0] * gw[1] - vij[1] * gw[0]);
-    if constexpr (D == 3) {
+    if constexpr (With_curl && D == 2) c2 += mj * (vij[0] * gw[1] - vij[1] * gw[0]);
+    if constexpr (With_curl && D == 3) {
       c0 += mj * (vij[1] * gw[2] - vij[2] * gw[1]);
       c1 += mj * (vij[2] * gw[0] - vij[0] * gw[2]);
       c2 += mj * (vij[0] * gw[1] - vij[1] * gw[0]);
