@@ -696,6 +696,7 @@ void Simulation<Scene>::density_pass(bool initial, S predict_dt, const ParticleS
   auto rates = [this, continuity, gradients, full](Index i, const auto& cache, S h) {
     if (continuity) p_.omega[i] = S(1);
     if (!gradients) return;
+    (void)full;  // read only by a scene that stores the velocity gradients
     if constexpr (F.velocity_gradients)
       if (!full) {  // time bins only: div v, not the curl nothing reads
         p_.divv[i] = velocity_gradient_sums<Kernel, false>(cache, p_.v.data(), i, h).divergence(p_.omega[i], p_.rho[i]);
