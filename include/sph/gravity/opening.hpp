@@ -33,11 +33,19 @@ template <class S = double>
 struct GravityParams {
   S G = S(1);  ///< gravitational constant
   OpeningCriterion criterion = OpeningCriterion::geometric;
-  S theta = S(0.5);              ///< geometric opening angle
-  S alpha = S(0.0025);           ///< relative criterion's tolerance
-  bool quadrupole = true;        ///< false: monopoles only
+  S theta = S(0.5);        ///< geometric opening angle
+  S alpha = S(0.0025);     ///< relative criterion's tolerance
+  bool quadrupole = true;  ///< false: monopoles only
+  /// Local expansion (gravity/local_expansion.hpp): an accepted node (or far particle) at
+  /// distance |R| from the group centre goes into the group's expansion when every member lies
+  /// within local_ratio |R| of the centre; 0: every node is evaluated at every target.
+  S local_ratio = S(0.25);
+  /// Largest outer node of the walk: each node of at most this many particles (holding whole
+  /// query groups) is walked first, its far field gathered into one local expansion for all
+  /// its groups, whose walks start from what it left open.
+  std::size_t local_group_size = 1024;
   std::size_t bucket_size = 16;  ///< largest leaf of the gravity tree
-  std::size_t group_size = 32;   ///< largest query group of the walk
+  std::size_t group_size = 128;  ///< largest query group of the walk
   /// Time step: dt <= eta sqrt(epsilon_i / |a_i|), epsilon_i the particle's softening (the
   /// Plummer-equivalent epsilon of a collisionless particle, h of a gas particle).
   S eta = S(0.2);
@@ -54,6 +62,10 @@ struct GravityParams {
     if (bucket_size == 0 || group_size == 0 || bucket_size > (1u << 20) || group_size > (1u << 20))
       throw InputError(message("GravityParams: bucket_size = ", bucket_size, ", group_size = ", group_size,
                                " (must lie in [1, 2^20])"));
+    if (local_group_size == 0 || local_group_size > (1u << 30))
+      throw InputError(message("GravityParams: local_group_size = ", local_group_size, " (must lie in [1, 2^30])"));
+    if (!(local_ratio >= S(0) && local_ratio < S(1)))
+      throw InputError(message("GravityParams: local_ratio = ", local_ratio, " (must lie in [0, 1))"));
     if (!(eta > S(0) && eta <= S(1))) throw InputError(message("GravityParams: eta = ", eta, " (must lie in (0, 1])"));
     if (!(epsilon >= S(0)) || !std::isfinite(epsilon))
       throw InputError(message("GravityParams: epsilon = ", epsilon, " (must be finite and >= 0)"));

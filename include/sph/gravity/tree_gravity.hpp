@@ -5,10 +5,22 @@
 //   a_i   = -sum_{j != i} m_j (d phi_ij/dr) r_ij / r,   phi_i = sum_{j != i} m_j phi_ij,
 //   phi_ij = (phi(r, h_i) + phi(r, h_j)) / 2                     (gravity/softening.hpp),
 // where a node accepted by the opening criterion (gravity/opening.hpp) stands for its particles
-// through its monopole and quadrupole (gravity/multipoles.hpp). The walk is made once per query
-// group (the octree's groups: the largest nodes of at most group_size particles), the
-// acceptance decided for the whole group box; each group is summed by one thread in the walk's
-// fixed order, so the result does not depend on the thread count.
+// through its monopole and quadrupole (gravity/multipoles.hpp). The walk is made in two levels:
+//   outer  once per outer node (the largest nodes of at most local_group_size particles), the
+//          acceptance decided for its whole box: an accepted node whose centre of mass lies
+//          beyond max_i |x_i - z| / local_ratio of the box centre z goes into the outer node's
+//          local expansion (gravity/local_expansion.hpp); the other accepted nodes and the
+//          opened leaves are left to its groups;
+//   group  once per query group inside it (the octree's groups: the largest nodes of at most
+//          group_size particles), over what the outer walk left, the acceptance decided for the
+//          group box: accepted nodes far enough (as above, about the group's centre) go into the
+//          group's local expansion, the others into its cell list; opened leaves give particles
+//          (gravity/interaction_lists.hpp).
+// A node accepted for a box is accepted for every box inside it (the criterion's distances only
+// grow), so each pair is counted once and no node stands for particles closer than the
+// criterion allows. Each target adds both expansions, its cells, and its particles. Each outer
+// node is summed by one thread in the walk's fixed order, so the result does not depend on the
+// thread count.
 //
 // build() copies the sources, orders the copy along the Morton curve of their bounding box,
 // builds the tree and runs the upward pass; compute() walks it. The results are handed back in
@@ -23,6 +35,7 @@
 #include "sph/core/box.hpp"
 #include "sph/core/errors.hpp"
 #include "sph/gravity/interaction_lists.hpp"
+#include "sph/gravity/local_expansion.hpp"
 #include "sph/gravity/multipoles.hpp"
 #include "sph/gravity/opening.hpp"
 #include "sph/gravity/softening.hpp"
@@ -33,9 +46,10 @@
 
 namespace sph {
 
-/// Work counted by one compute(): node-particle (multipole) and particle-particle interactions.
+/// Work counted by one compute(): node-particle (multipole) and particle-particle interactions,
+/// and the nodes and particles gathered into local expansions (once per group: `local`).
 struct GravityWalkCounts {
-  long long multipole = 0, direct = 0;
+  long long multipole = 0, direct = 0, local = 0;
 };
 
 template <class Kernel>
@@ -120,75 +134,128 @@ class TreeGravity {
     const S* m = src_.m.data();
     const S support = Law::support;
     const bool relative = prm_.criterion == OpeningCriterion::relative && !a_old.empty();
-    long long n_multi = 0, n_direct = 0;
-    const auto ng = static_cast<long long>(groups.size());
-#pragma omp parallel reduction(+ : n_multi, n_direct)
+    long long n_multi = 0, n_direct = 0, n_local = 0;
+    const std::size_t outer_size = std::max(prm_.local_group_size, prm_.group_size);
+    // The outer nodes: the largest nodes of at most local_group_size particles (each holds
+    // whole query groups, which come in depth-first order), with their groups [first, last).
+    std::vector<std::uint32_t> outer, outer_groups;
+    for (std::uint32_t k = 0; k < nodes.size();) {
+      if (nodes[k].skip == k + 1 || nodes[k].count <= outer_size) {
+        outer.push_back(k);
+        k = nodes[k].skip;
+      } else ++k;
+    }
+    {
+      std::size_t g = 0;
+      for (const std::uint32_t k : outer) {
+        outer_groups.push_back(static_cast<std::uint32_t>(g));
+        while (g < groups.size() && groups[g] < nodes[k].skip) ++g;
+      }
+      outer_groups.push_back(static_cast<std::uint32_t>(g));
+    }
+    const auto no = static_cast<long long>(outer.size());
+#pragma omp parallel reduction(+ : n_multi, n_direct, n_local)
     {
       GravityLists<S> lists;
-#pragma omp for schedule(dynamic, 4)
-      for (long long gg = 0; gg < ng; ++gg) {
-        const TreeNode<3>& grp = nodes[groups[static_cast<std::size_t>(gg)]];
-        const std::uint32_t g0 = grp.first, gn = grp.count;
-        std::uint32_t flagged = gn;
+      NodeList<S> outer_list;
+      std::vector<std::uint32_t> pending;
+      LocalExpansion<local_order, S> outer_exp, expansion;
+#pragma omp for schedule(dynamic, 1)
+      for (long long oo = 0; oo < no; ++oo) {
+        const auto ok = static_cast<std::size_t>(oo);
+        const TreeNode<3>& top = nodes[outer[ok]];
         if (targets) {
-          flagged = 0;
-          for (std::uint32_t i = g0; i < g0 + gn; ++i) flagged += (*targets)[src_.origin[i]] ? 1 : 0;
-          if (flagged == 0) continue;
+          bool any = false;
+          for (std::uint32_t i = top.first; i < top.first + top.count && !any; ++i) any = (*targets)[src_.origin[i]];
+          if (!any) continue;
         }
-        Vec<3, S> qlo, qhi;
-        for (int d = 0; d < 3; ++d) {
-          qlo[d] = S(grp.lo[d]);
-          qhi[d] = S(grp.hi[d]);
-        }
-        S amin = 0;
-        if (relative) {
-          amin = std::numeric_limits<S>::infinity();
-          for (std::uint32_t i = g0; i < g0 + gn; ++i) amin = std::min(amin, a_old[src_.origin[i]]);
-          if (!(amin < std::numeric_limits<S>::infinity())) amin = 0;
-        }
-        // The walk: accepted nodes go to the cell list, opened leaves to the particle lists.
-        lists.clear();
-        const auto descend = [&](const TreeNode<3>& nd, const Vec<3, S>& s) {
-          const S gap2 = box_gap2(nd, s, qlo, qhi);
-          const S hm = support * S(std::max(nd.hmax, grp.hmax));
+        // The outer walk: the nodes accepted for the whole outer box and far enough from its
+        // centre go into its local expansion; the other accepted nodes and the opened leaves
+        // are left (pending) to each of its groups.
+        const Frame olo = frame_of(top, xs, outer_exp.z, a_old, relative);
+        pending.clear();
+        outer_list.clear();
+        const auto outer_descend = [&](const TreeNode<3>& nd, const Vec<3, S>&) {
           const auto& mo = moments_[static_cast<std::size_t>(&nd - nodes.data())];
-          S d2 = 0;
-          for (int d = 0; d < 3; ++d) {
-            const S c = mo.com[d];
-            const S e = std::max({qlo[d] - c, c - qhi[d], S(0)});
-            d2 += e * e;
-          }
-          if (!accept_node(prm_, gap2, hm * hm, d2, mo.size, mo.mass, amin)) return true;
-          lists.add_cell(mo);
+          if (!accepted(nd, mo, top, olo)) return true;
+          if (olo.far(mo.com[0], mo.com[1], mo.com[2], outer_exp.z)) outer_list.add(mo, outer_exp.z);
+          else pending.push_back(static_cast<std::uint32_t>(&nd - nodes.data()));
           return false;
         };
-        const auto leaf = [&](const TreeNode<3>& nd, const Vec<3, S>& s) {
-          const S hm = support * S(std::max(nd.hmax, grp.hmax));
-          if (box_gap2(nd, s, qlo, qhi) < hm * hm) lists.add_near(xs, m, h, nd.first, nd.first + nd.count);
-          else lists.add_far(xs, m, nd.first, nd.first + nd.count);
+        const auto outer_leaf = [&](const TreeNode<3>& nd, const Vec<3, S>&) {
+          pending.push_back(static_cast<std::uint32_t>(&nd - nodes.data()));
         };
-        traverse(nodes, tree_.box(), qlo, qhi, std::numeric_limits<S>::infinity(), descend, leaf);
-        // The sums, one target at a time over the whole lists.
-        for (std::uint32_t i = g0; i < g0 + gn; ++i) {
-          if (targets && !(*targets)[src_.origin[i]]) continue;
-          const S xi = xs[0][i], yi = xs[1][i], zi = xs[2][i];
-          S a[3] = {0, 0, 0}, ph = 0;
-          if (prm_.quadrupole) cells_field<true>(lists, xi, yi, zi, a, ph);
-          else cells_field<false>(lists, xi, yi, zi, a, ph);
-          newtonian_field(lists.fm.size(), lists.fx.data(), lists.fy.data(), lists.fz.data(), lists.fm.data(), xi, yi,
-                          zi, a, ph);
-          newtonian_field(lists.nm.size(), lists.nx.data(), lists.ny.data(), lists.nz.data(), lists.nm.data(), xi, yi,
-                          zi, a, ph);
-          near_correction<Law>(lists, i, xi, yi, zi, h[i], S(1) / h[i], a, ph);
-          const auto o = static_cast<Eigen::Index>(src_.origin[i]);
-          for (int d = 0; d < 3; ++d) out.a(d, o) = prm_.G * a[d];
-          out.phi[static_cast<std::size_t>(o)] = prm_.G * ph;
+        traverse(nodes, tree_.box(), olo.lo, olo.hi, std::numeric_limits<S>::infinity(), outer_descend, outer_leaf);
+        gather(outer_exp, outer_list);
+        n_local += static_cast<long long>(outer_list.size());
+        for (std::uint32_t gg = outer_groups[ok]; gg < outer_groups[ok + 1]; ++gg) {
+          const TreeNode<3>& grp = nodes[groups[gg]];
+          const std::uint32_t g0 = grp.first, gn = grp.count;
+          std::uint32_t flagged = gn;
+          if (targets) {
+            flagged = 0;
+            for (std::uint32_t i = g0; i < g0 + gn; ++i) flagged += (*targets)[src_.origin[i]] ? 1 : 0;
+            if (flagged == 0) continue;
+          }
+          const Frame gf = frame_of(grp, xs, expansion.z, a_old, relative);
+          // The group walk over the pending subtrees: accepted nodes go to the group's local
+          // expansion or its cell list, opened leaves to the particle lists.
+          lists.clear();
+          const auto descend = [&](const TreeNode<3>& nd) {
+            const auto& mo = moments_[static_cast<std::size_t>(&nd - nodes.data())];
+            if (!accepted(nd, mo, grp, gf)) return true;
+            if (gf.far(mo.com[0], mo.com[1], mo.com[2], expansion.z)) lists.local.add(mo, expansion.z);
+            else lists.cells.add(mo, expansion.z);
+            return false;
+          };
+          const auto leaf = [&](const TreeNode<3>& nd) {
+            const S hm = support * S(std::max(nd.hmax, grp.hmax));
+            if (box_gap2(nd, Vec<3, S>::Zero().eval(), gf.lo, gf.hi) < hm * hm)
+              lists.add_near(xs, m, h, nd.first, nd.first + nd.count);
+            else
+              for (std::uint32_t j = nd.first; j < nd.first + nd.count; ++j) {
+                if (gf.far(xs[0][j], xs[1][j], xs[2][j], expansion.z))
+                  lists.local.add_point(m[j], xs[0][j], xs[1][j], xs[2][j], expansion.z);
+                else lists.add_far(xs, m, j, expansion.z);
+              }
+          };
+          for (const std::uint32_t p : pending)
+            for (std::uint32_t k = p; k < nodes[p].skip;) {
+              const TreeNode<3>& nd = nodes[k];
+              if (!descend(nd)) k = nd.skip;
+              else {
+                if (nd.skip == k + 1) leaf(nd);
+                ++k;
+              }
+            }
+          gather(expansion, lists.local);
+          // The sums, one target at a time over the whole lists.
+          for (std::uint32_t i = g0; i < g0 + gn; ++i) {
+            if (targets && !(*targets)[src_.origin[i]]) continue;
+            const S xi = xs[0][i], yi = xs[1][i], zi = xs[2][i];
+            S a[3] = {0, 0, 0}, ph = 0;
+            local_field(outer_exp, xi, yi, zi, a, ph);
+            local_field(expansion, xi, yi, zi, a, ph);
+            using F = typename decltype(lists.cells.m)::value_type;
+            const F yx = F(xi - expansion.z[0]), yy = F(yi - expansion.z[1]), yz = F(zi - expansion.z[2]);
+            if (prm_.quadrupole) cells_field<true>(lists.cells, yx, yy, yz, a, ph);
+            else cells_field<false>(lists.cells, yx, yy, yz, a, ph);
+            newtonian_field(lists.fm.size(), lists.fx.data(), lists.fy.data(), lists.fz.data(), lists.fm.data(), yx, yy,
+                            yz, a, ph);
+            newtonian_field(lists.nm.size(), lists.nx.data(), lists.ny.data(), lists.nz.data(), lists.nm.data(), xi, yi,
+                            zi, a, ph);
+            near_correction<Law>(lists, i, xi, yi, zi, h[i], S(1) / h[i], a, ph);
+            const auto o = static_cast<Eigen::Index>(src_.origin[i]);
+            for (int d = 0; d < 3; ++d) out.a(d, o) = prm_.G * a[d];
+            out.phi[static_cast<std::size_t>(o)] = prm_.G * ph;
+          }
+          n_multi += static_cast<long long>(flagged) * static_cast<long long>(lists.cells.size());
+          n_direct += static_cast<long long>(flagged) * static_cast<long long>(lists.particles());
+          n_local += static_cast<long long>(lists.local.size());
         }
-        n_multi += static_cast<long long>(flagged) * static_cast<long long>(lists.cells());
-        n_direct += static_cast<long long>(flagged) * static_cast<long long>(lists.particles());
       }
     }
-    if (counts) *counts = {n_multi, n_direct};
+    if (counts) *counts = {n_multi, n_direct, n_local};
     return out;
   }
 
@@ -199,6 +266,75 @@ class TreeGravity {
   }
 
  private:
+  /// Order P of the local expansions (gravity/local_expansion.hpp): with local_ratio 0.25 its
+  /// truncation leaves the errors of the multipoles unchanged (bench/README.md, "Self-gravity").
+  static constexpr int local_order = 5;
+
+  /// A query box (a group or an outer node): its bounds, the squared distance beyond which a
+  /// node goes into its local expansion, and its smallest previous |a| (relative criterion).
+  struct Frame {
+    Vec<3, S> lo, hi;
+    S far2 = 0, amin = 0;
+    bool far(S px, S py, S pz, const std::array<S, 3>& z) const {
+      const S dx = px - z[0], dy = py - z[1], dz = pz - z[2];
+      return dx * dx + dy * dy + dz * dz > far2;
+    }
+  };
+
+  /// The frame of node q; z is set to the centre of its box.
+  Frame frame_of(const TreeNode<3>& q, const S* const xs[3], std::array<S, 3>& z, const std::vector<S>& a_old,
+                 bool relative) const {
+    Frame f;
+    for (int d = 0; d < 3; ++d) {
+      f.lo[d] = S(q.lo[d]);
+      f.hi[d] = S(q.hi[d]);
+      z[static_cast<std::size_t>(d)] = S(0.5) * (f.lo[d] + f.hi[d]);
+    }
+    // a node at |R| > max |x_i - z| / local_ratio from the centre goes into the expansion
+    S r2 = 0;
+    for (std::uint32_t i = q.first; i < q.first + q.count; ++i) {
+      S y2 = 0;
+      for (int d = 0; d < 3; ++d) {
+        const S y = xs[d][i] - z[static_cast<std::size_t>(d)];
+        y2 += y * y;
+      }
+      r2 = std::max(r2, y2);
+    }
+    const S rho = prm_.local_ratio;
+    f.far2 = rho > S(0) ? r2 / (rho * rho) : std::numeric_limits<S>::infinity();
+    if (relative) {
+      f.amin = std::numeric_limits<S>::infinity();
+      for (std::uint32_t i = q.first; i < q.first + q.count; ++i) f.amin = std::min(f.amin, a_old[src_.origin[i]]);
+      if (!(f.amin < std::numeric_limits<S>::infinity())) f.amin = 0;
+    }
+    return f;
+  }
+
+  /// The opening criterion (gravity/opening.hpp) of node nd (moments mo) for query node q.
+  bool accepted(const TreeNode<3>& nd, const NodeMoments<S>& mo, const TreeNode<3>& q, const Frame& f) const {
+    const S gap2 = box_gap2(nd, Vec<3, S>::Zero().eval(), f.lo, f.hi);
+    const S hm = Law::support * S(std::max(nd.hmax, q.hmax));
+    S d2 = 0;
+    for (int d = 0; d < 3; ++d) {
+      const S c = mo.com[d];
+      const S e = std::max({f.lo[d] - c, c - f.hi[d], S(0)});
+      d2 += e * e;
+    }
+    return accept_node(prm_, gap2, hm * hm, d2, mo.size, mo.mass, f.amin);
+  }
+
+  /// The expansion L (its centre set) from the nodes of `list`, in list order.
+  void gather(LocalExpansion<local_order, S>& L, const NodeList<S>& list) const {
+    L.F.fill(S(0));
+    const auto q = list.quad();
+    if (prm_.quadrupole)
+      add_nodes_to_local<local_order, true>(L, list.size(), list.m.data(), list.x.data(), list.y.data(), list.z.data(),
+                                            q.data());
+    else
+      add_nodes_to_local<local_order, false>(L, list.size(), list.m.data(), list.x.data(), list.y.data(), list.z.data(),
+                                             q.data());
+  }
+
   GravityParams<S> prm_;
   Octree<3, S> tree_;
   GravitySources<S> src_;
