@@ -10,7 +10,7 @@
 //   bench_gravity [--n 1e4,1e5,1e6] [--dist plummer,uniform-sphere] [--theta 0.5,0.7]
 //                 [--criterion geometric,relative] [--alpha 0.001,0.0025]
 //                 [--threads 1,2] [--sample 1000] [--eps 0.01] [--repeat 3] [--direct-max 2e5]
-//                 [--write-particles PREFIX] [--local-ratio 0.25] [--group-size 128] [--outer-size 1024]
+//                 [--write-particles PREFIX] [--local-ratio 0.2] [--group-size 128] [--outer-size 1024] [--single]
 //
 // --write-particles PREFIX writes, per distribution and N, the particles, the sample and its
 // exact accelerations to PREFIX_<dist>_<n>.bin, for a peer code timed on the same particles
@@ -27,9 +27,9 @@
 // walk_us_per_particle, err_p50, err_p99, err_max, bytes_per_particle, interactions_per_particle
 // (cells_per_particle + particles_per_particle: multipole and pair interactions), criterion,
 // alpha (relative only), local_ratio, group_size, outer_size (gravity/opening.hpp's parameters
-// of the two-level walk; --local-ratio 0 evaluates every accepted node at every target) and
-// local_per_particle (nodes and particles gathered into local expansions, once per expansion).
-// Run it alone on the machine: the timings mean nothing on shared cores.
+// of the two-level walk, single: --single sums cells and far particles in float; --local-ratio 0 evaluates every
+// accepted node at every target) and local_per_particle (nodes and particles gathered into local expansions, once per
+// expansion). Run it alone on the machine: the timings mean nothing on shared cores.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -89,6 +89,7 @@ int main(int argc, char** argv) {
   bool monopole = false;
   const sph::GravityParams<double> defaults;
   double local_ratio = defaults.local_ratio;
+  bool single = defaults.single_precision_far_field;
   std::size_t group_size = defaults.group_size, outer_size = defaults.local_group_size;
   std::string write_prefix;
   cl.add("--n", ns, "particle counts, comma separated");
@@ -104,6 +105,7 @@ int main(int argc, char** argv) {
   cl.flag("--monopole", monopole, "monopoles only (no quadrupoles)");
   cl.add("--local-ratio", local_ratio, "local expansions: |y|/|R| bound (0: none, every node at every target)")
       .range(0.0, 0.99);
+  cl.flag("--single", single, "cells and far particles summed in single precision");
   cl.add("--group-size", group_size, "largest query group of the walk").range(1, 1 << 20);
   cl.add("--outer-size", outer_size, "largest outer node (its local expansion serves its groups)").range(1, 1 << 30);
   cl.add("--write-particles", write_prefix, "write particles, sample and exact forces to PREFIX_<dist>_<n>.bin");
@@ -270,6 +272,7 @@ int main(int argc, char** argv) {
           prm.local_ratio = local_ratio;
           prm.group_size = group_size;
           prm.local_group_size = outer_size;
+          prm.single_precision_far_field = single;
           std::vector<double> a_old;
           if (cf.relative) {
             sph::TreeGravity<Kernel> tg(prm);
@@ -306,16 +309,18 @@ int main(int argc, char** argv) {
           const auto q = [&](double f) { return err[std::min(err.size() - 1, std::size_t(f * double(err.size())))]; };
           std::printf(
               "{\"code\": \"ours\", \"dist\": \"%s\", \"n\": %zu, \"theta\": %g, \"threads\": %d, \"quadrupole\": %s, "
-              "\"local_ratio\": %g, \"group_size\": %zu, \"outer_size\": %zu, \"local_per_particle\": %.6g, "
+              "\"single\": %s, \"local_ratio\": %g, \"group_size\": %zu, \"outer_size\": %zu, \"local_per_particle\": "
+              "%.6g, "
               "\"us_per_particle\": %.6g, \"build_us_per_particle\": %.6g, \"walk_us_per_particle\": %.6g, "
               "\"err_p50\": %.4g, \"err_p99\": %.4g, \"err_max\": %.4g, \"bytes_per_particle\": %.6g, "
               "\"interactions_per_particle\": %.6g, \"cells_per_particle\": %.6g, \"particles_per_particle\": %.6g, "
               "\"criterion\": \"%s\"%s}\n",
-              dist.c_str(), n, theta, th, monopole ? "false" : "true", local_ratio, group_size, outer_size,
-              double(counts.local) / double(n), 1e6 * best / double(n), 1e6 * best_build / double(n),
-              1e6 * best_walk / double(n), q(0.5), q(0.99), err.back(), double(bytes) / double(n),
-              double(counts.multipole + counts.direct) / double(n), double(counts.multipole) / double(n),
-              double(counts.direct) / double(n), cf.relative ? "relative" : "geometric",
+              dist.c_str(), n, theta, th, monopole ? "false" : "true", single ? "true" : "false", local_ratio,
+              group_size, outer_size, double(counts.local) / double(n), 1e6 * best / double(n),
+              1e6 * best_build / double(n), 1e6 * best_walk / double(n), q(0.5), q(0.99), err.back(),
+              double(bytes) / double(n), double(counts.multipole + counts.direct) / double(n),
+              double(counts.multipole) / double(n), double(counts.direct) / double(n),
+              cf.relative ? "relative" : "geometric",
               cf.relative ? (", \"alpha\": " + std::to_string(cf.alpha)).c_str() : "");
           std::fflush(stdout);
         }

@@ -16,10 +16,11 @@
 //          softened one (gravity/softening.hpp; Price & Monaghan 2007, MNRAS 374, 1347):
 //            phi += m_j (phi(r, h_i) + phi(r, h_j))/2 + m_j/r,
 //            a   += -m_j [(phi'(r, h_i) + phi'(r, h_j))/(2r) - 1/r^3] r_ij.
-// The cells and the far particles are stored and summed in the far-field type F (float by
-// default), with positions relative to the group centre: their pairs are farther apart than
-// the softening support, and the relative rounding of F (6e-8) stays far below the multipole
-// error. The near particles, whose Newtonian and softened terms cancel at small r, stay in S.
+// The cells and the far particles are stored and summed in the far-field type F (S by
+// default), with positions relative to the group centre; the near particles, whose Newtonian
+// and softened terms cancel at small r, always in S. F = float leaves the force errors as they
+// are (their pairs lie beyond the softening support), but rounds each potential to 1e-7,
+// which a finite difference of the potential energy (tests/test_gravity_engine.cpp) resolves.
 // A particle never acts on itself; a particle at the same position as i adds its softened
 // potential and no force. Each target's sums run over the lists in their order, so the result
 // is fixed by the walk alone (not by the thread that runs it).
@@ -70,7 +71,7 @@ struct NodeList {
 
 /// The lists of one group in scalar type S, with the cells and far particles in the far-field
 /// type F (positions relative to the group centre).
-template <class S, class F = float>
+template <class S, class F = S>
 struct GravityLists {
   NodeList<F> cells;  ///< evaluated at every target (M2P)
   NodeList<S> local;  ///< gathered into the group's local expansion (gravity/local_expansion.hpp)

@@ -39,11 +39,14 @@ struct GravityParams {
   /// Local expansion (gravity/local_expansion.hpp): an accepted node (or far particle) at
   /// distance |R| from the group centre goes into the group's expansion when every member lies
   /// within local_ratio |R| of the centre; 0: every node is evaluated at every target.
-  S local_ratio = S(0.25);
+  S local_ratio = S(0.2);
   /// Largest outer node of the walk: each node of at most this many particles (holding whole
   /// query groups) is walked first, its far field gathered into one local expansion for all
   /// its groups, whose walks start from what it left open.
   std::size_t local_group_size = 1024;
+  /// Sum the cells and far particles of the walk in single precision (gravity/interaction_lists.hpp):
+  /// the force errors stay as they are, each potential is rounded to about 1e-7.
+  bool single_precision_far_field = false;
   std::size_t bucket_size = 16;  ///< largest leaf of the gravity tree
   std::size_t group_size = 128;  ///< largest query group of the walk
   /// Time step: dt <= eta sqrt(epsilon_i / |a_i|), epsilon_i the particle's softening (the

@@ -8,7 +8,7 @@
 // through its monopole and quadrupole (gravity/multipoles.hpp). The walk is made in two levels:
 //   outer  once per outer node (the largest nodes of at most local_group_size particles), the
 //          acceptance decided for its whole box: an accepted node whose centre of mass lies
-//          beyond max_i |x_i - z| / local_ratio of the box centre z goes into the outer node's
+//          beyond max_i |x_i - z| / local_ratio (0.2) of the box centre z goes into the outer node's
 //          local expansion (gravity/local_expansion.hpp); the other accepted nodes and the
 //          opened leaves are left to its groups;
 //   group  once per query group inside it (the octree's groups: the largest nodes of at most
@@ -154,107 +154,115 @@ class TreeGravity {
       outer_groups.push_back(static_cast<std::uint32_t>(g));
     }
     const auto no = static_cast<long long>(outer.size());
-#pragma omp parallel reduction(+ : n_multi, n_direct, n_local)
-    {
-      GravityLists<S> lists;
-      NodeList<S> outer_list;
-      std::vector<std::uint32_t> pending;
-      LocalExpansion<local_order, S> outer_exp, expansion;
+    // The walk and sums with the far field (cells, far particles) in type F.
+    const auto run = [&]<class F>() {
+      long long c_multi = 0, c_direct = 0, c_local = 0;
+#pragma omp parallel reduction(+ : c_multi, c_direct, c_local)
+      {
+        GravityLists<S, F> lists;
+        NodeList<S> outer_list;
+        std::vector<std::uint32_t> pending;
+        LocalExpansion<local_order, S> outer_exp, expansion;
 #pragma omp for schedule(dynamic, 1)
-      for (long long oo = 0; oo < no; ++oo) {
-        const auto ok = static_cast<std::size_t>(oo);
-        const TreeNode<3>& top = nodes[outer[ok]];
-        if (targets) {
-          bool any = false;
-          for (std::uint32_t i = top.first; i < top.first + top.count && !any; ++i) any = (*targets)[src_.origin[i]];
-          if (!any) continue;
-        }
-        // The outer walk: the nodes accepted for the whole outer box and far enough from its
-        // centre go into its local expansion; the other accepted nodes and the opened leaves
-        // are left (pending) to each of its groups.
-        const Frame olo = frame_of(top, xs, outer_exp.z, a_old, relative);
-        pending.clear();
-        outer_list.clear();
-        const auto outer_descend = [&](const TreeNode<3>& nd, const Vec<3, S>&) {
-          const auto& mo = moments_[static_cast<std::size_t>(&nd - nodes.data())];
-          if (!accepted(nd, mo, top, olo)) return true;
-          if (olo.far(mo.com[0], mo.com[1], mo.com[2], outer_exp.z)) outer_list.add(mo, outer_exp.z);
-          else pending.push_back(static_cast<std::uint32_t>(&nd - nodes.data()));
-          return false;
-        };
-        const auto outer_leaf = [&](const TreeNode<3>& nd, const Vec<3, S>&) {
-          pending.push_back(static_cast<std::uint32_t>(&nd - nodes.data()));
-        };
-        traverse(nodes, tree_.box(), olo.lo, olo.hi, std::numeric_limits<S>::infinity(), outer_descend, outer_leaf);
-        gather(outer_exp, outer_list);
-        n_local += static_cast<long long>(outer_list.size());
-        for (std::uint32_t gg = outer_groups[ok]; gg < outer_groups[ok + 1]; ++gg) {
-          const TreeNode<3>& grp = nodes[groups[gg]];
-          const std::uint32_t g0 = grp.first, gn = grp.count;
-          std::uint32_t flagged = gn;
+        for (long long oo = 0; oo < no; ++oo) {
+          const auto ok = static_cast<std::size_t>(oo);
+          const TreeNode<3>& top = nodes[outer[ok]];
           if (targets) {
-            flagged = 0;
-            for (std::uint32_t i = g0; i < g0 + gn; ++i) flagged += (*targets)[src_.origin[i]] ? 1 : 0;
-            if (flagged == 0) continue;
+            bool any = false;
+            for (std::uint32_t i = top.first; i < top.first + top.count && !any; ++i) any = (*targets)[src_.origin[i]];
+            if (!any) continue;
           }
-          const Frame gf = frame_of(grp, xs, expansion.z, a_old, relative);
-          // The group walk over the pending subtrees: accepted nodes go to the group's local
-          // expansion or its cell list, opened leaves to the particle lists.
-          lists.clear();
-          const auto descend = [&](const TreeNode<3>& nd) {
+          // The outer walk: the nodes accepted for the whole outer box and far enough from its
+          // centre go into its local expansion; the other accepted nodes and the opened leaves
+          // are left (pending) to each of its groups.
+          const Frame olo = frame_of(top, xs, outer_exp.z, a_old, relative);
+          pending.clear();
+          outer_list.clear();
+          const auto outer_descend = [&](const TreeNode<3>& nd, const Vec<3, S>&) {
             const auto& mo = moments_[static_cast<std::size_t>(&nd - nodes.data())];
-            if (!accepted(nd, mo, grp, gf)) return true;
-            if (gf.far(mo.com[0], mo.com[1], mo.com[2], expansion.z)) lists.local.add(mo, expansion.z);
-            else lists.cells.add(mo, expansion.z);
+            if (!accepted(nd, mo, top, olo)) return true;
+            if (olo.far(mo.com[0], mo.com[1], mo.com[2], outer_exp.z)) outer_list.add(mo, outer_exp.z);
+            else pending.push_back(static_cast<std::uint32_t>(&nd - nodes.data()));
             return false;
           };
-          const auto leaf = [&](const TreeNode<3>& nd) {
-            const S hm = support * S(std::max(nd.hmax, grp.hmax));
-            if (box_gap2(nd, Vec<3, S>::Zero().eval(), gf.lo, gf.hi) < hm * hm)
-              lists.add_near(xs, m, h, nd.first, nd.first + nd.count);
-            else
-              for (std::uint32_t j = nd.first; j < nd.first + nd.count; ++j) {
-                if (gf.far(xs[0][j], xs[1][j], xs[2][j], expansion.z))
-                  lists.local.add_point(m[j], xs[0][j], xs[1][j], xs[2][j], expansion.z);
-                else lists.add_far(xs, m, j, expansion.z);
-              }
+          const auto outer_leaf = [&](const TreeNode<3>& nd, const Vec<3, S>&) {
+            pending.push_back(static_cast<std::uint32_t>(&nd - nodes.data()));
           };
-          for (const std::uint32_t p : pending)
-            for (std::uint32_t k = p; k < nodes[p].skip;) {
-              const TreeNode<3>& nd = nodes[k];
-              if (!descend(nd)) k = nd.skip;
-              else {
-                if (nd.skip == k + 1) leaf(nd);
-                ++k;
-              }
+          traverse(nodes, tree_.box(), olo.lo, olo.hi, std::numeric_limits<S>::infinity(), outer_descend, outer_leaf);
+          gather(outer_exp, outer_list);
+          c_local += static_cast<long long>(outer_list.size());
+          for (std::uint32_t gg = outer_groups[ok]; gg < outer_groups[ok + 1]; ++gg) {
+            const TreeNode<3>& grp = nodes[groups[gg]];
+            const std::uint32_t g0 = grp.first, gn = grp.count;
+            std::uint32_t flagged = gn;
+            if (targets) {
+              flagged = 0;
+              for (std::uint32_t i = g0; i < g0 + gn; ++i) flagged += (*targets)[src_.origin[i]] ? 1 : 0;
+              if (flagged == 0) continue;
             }
-          gather(expansion, lists.local);
-          // The sums, one target at a time over the whole lists.
-          for (std::uint32_t i = g0; i < g0 + gn; ++i) {
-            if (targets && !(*targets)[src_.origin[i]]) continue;
-            const S xi = xs[0][i], yi = xs[1][i], zi = xs[2][i];
-            S a[3] = {0, 0, 0}, ph = 0;
-            local_field(outer_exp, xi, yi, zi, a, ph);
-            local_field(expansion, xi, yi, zi, a, ph);
-            using F = typename decltype(lists.cells.m)::value_type;
-            const F yx = F(xi - expansion.z[0]), yy = F(yi - expansion.z[1]), yz = F(zi - expansion.z[2]);
-            if (prm_.quadrupole) cells_field<true>(lists.cells, yx, yy, yz, a, ph);
-            else cells_field<false>(lists.cells, yx, yy, yz, a, ph);
-            newtonian_field(lists.fm.size(), lists.fx.data(), lists.fy.data(), lists.fz.data(), lists.fm.data(), yx, yy,
-                            yz, a, ph);
-            newtonian_field(lists.nm.size(), lists.nx.data(), lists.ny.data(), lists.nz.data(), lists.nm.data(), xi, yi,
-                            zi, a, ph);
-            near_correction<Law>(lists, i, xi, yi, zi, h[i], S(1) / h[i], a, ph);
-            const auto o = static_cast<Eigen::Index>(src_.origin[i]);
-            for (int d = 0; d < 3; ++d) out.a(d, o) = prm_.G * a[d];
-            out.phi[static_cast<std::size_t>(o)] = prm_.G * ph;
+            const Frame gf = frame_of(grp, xs, expansion.z, a_old, relative);
+            // The group walk over the pending subtrees: accepted nodes go to the group's local
+            // expansion or its cell list, opened leaves to the particle lists.
+            lists.clear();
+            const auto descend = [&](const TreeNode<3>& nd) {
+              const auto& mo = moments_[static_cast<std::size_t>(&nd - nodes.data())];
+              if (!accepted(nd, mo, grp, gf)) return true;
+              if (gf.far(mo.com[0], mo.com[1], mo.com[2], expansion.z)) lists.local.add(mo, expansion.z);
+              else lists.cells.add(mo, expansion.z);
+              return false;
+            };
+            const auto leaf = [&](const TreeNode<3>& nd) {
+              const S hm = support * S(std::max(nd.hmax, grp.hmax));
+              if (box_gap2(nd, Vec<3, S>::Zero().eval(), gf.lo, gf.hi) < hm * hm)
+                lists.add_near(xs, m, h, nd.first, nd.first + nd.count);
+              else
+                for (std::uint32_t j = nd.first; j < nd.first + nd.count; ++j) {
+                  if (gf.far(xs[0][j], xs[1][j], xs[2][j], expansion.z))
+                    lists.local.add_point(m[j], xs[0][j], xs[1][j], xs[2][j], expansion.z);
+                  else lists.add_far(xs, m, j, expansion.z);
+                }
+            };
+            for (const std::uint32_t p : pending)
+              for (std::uint32_t k = p; k < nodes[p].skip;) {
+                const TreeNode<3>& nd = nodes[k];
+                if (!descend(nd)) k = nd.skip;
+                else {
+                  if (nd.skip == k + 1) leaf(nd);
+                  ++k;
+                }
+              }
+            gather(expansion, lists.local);
+            // The sums, one target at a time over the whole lists.
+            for (std::uint32_t i = g0; i < g0 + gn; ++i) {
+              if (targets && !(*targets)[src_.origin[i]]) continue;
+              const S xi = xs[0][i], yi = xs[1][i], zi = xs[2][i];
+              S a[3] = {0, 0, 0}, ph = 0;
+              local_field(outer_exp, xi, yi, zi, a, ph);
+              local_field(expansion, xi, yi, zi, a, ph);
+              const F yx = F(xi - expansion.z[0]), yy = F(yi - expansion.z[1]), yz = F(zi - expansion.z[2]);
+              if (prm_.quadrupole) cells_field<true>(lists.cells, yx, yy, yz, a, ph);
+              else cells_field<false>(lists.cells, yx, yy, yz, a, ph);
+              newtonian_field(lists.fm.size(), lists.fx.data(), lists.fy.data(), lists.fz.data(), lists.fm.data(), yx,
+                              yy, yz, a, ph);
+              newtonian_field(lists.nm.size(), lists.nx.data(), lists.ny.data(), lists.nz.data(), lists.nm.data(), xi,
+                              yi, zi, a, ph);
+              near_correction<Law>(lists, i, xi, yi, zi, h[i], S(1) / h[i], a, ph);
+              const auto o = static_cast<Eigen::Index>(src_.origin[i]);
+              for (int d = 0; d < 3; ++d) out.a(d, o) = prm_.G * a[d];
+              out.phi[static_cast<std::size_t>(o)] = prm_.G * ph;
+            }
+            c_multi += static_cast<long long>(flagged) * static_cast<long long>(lists.cells.size());
+            c_direct += static_cast<long long>(flagged) * static_cast<long long>(lists.particles());
+            c_local += static_cast<long long>(lists.local.size());
           }
-          n_multi += static_cast<long long>(flagged) * static_cast<long long>(lists.cells.size());
-          n_direct += static_cast<long long>(flagged) * static_cast<long long>(lists.particles());
-          n_local += static_cast<long long>(lists.local.size());
         }
       }
-    }
+      n_multi += c_multi;
+      n_direct += c_direct;
+      n_local += c_local;
+    };
+    if (prm_.single_precision_far_field) run.template operator()<float>();
+    else run.template operator()<S>();
     if (counts) *counts = {n_multi, n_direct, n_local};
     return out;
   }
@@ -266,7 +274,7 @@ class TreeGravity {
   }
 
  private:
-  /// Order P of the local expansions (gravity/local_expansion.hpp): with local_ratio 0.25 its
+  /// Order P of the local expansions (gravity/local_expansion.hpp): with local_ratio 0.2 its
   /// truncation leaves the errors of the multipoles unchanged (bench/README.md, "Self-gravity").
   static constexpr int local_order = 5;
 
