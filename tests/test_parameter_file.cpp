@@ -56,7 +56,8 @@ TEST_CASE("a minimal SWIFT-style file gives the documented defaults") {
   CHECK(c.kernel == "cubic");
   CHECK(c.eta == 1.2);
   CHECK(c.cfl == 0.3);
-  CHECK(c.dimension == 0);  // not given: the initial conditions say
+  CHECK(!c.viscosity_alpha_initial);  // not given: the switch starts at rest
+  CHECK(c.dimension == 0);            // not given: the initial conditions say
   CHECK(c.used.at("SPH:CFL_condition") == "0.3");
   CHECK(c.used.count("Scheme:dimension") == 0);
 }
@@ -73,6 +74,8 @@ TEST_CASE("every error names the file, the line and the key") {
   CHECK(error_of(base + "SPH:\n  CFL_condition: fast\n") ==
         "p.yml:13: SPH:CFL_condition: expected a number, got 'fast'");
   CHECK(error_of(base + "SPH:\n  CFL_condition: 2\n") == "p.yml:13: SPH:CFL_condition: must lie in (0, 1]");
+  CHECK(error_of(base + "SPH:\n  viscosity_alpha_initial: 1.5\n") ==
+        "p.yml:13: SPH:viscosity_alpha_initial: must lie in [0, viscosity_alpha = 1]");
   CHECK(error_of(base + "Scheme:\n  dimension: 2.5\n") == "p.yml:13: Scheme:dimension: expected an integer, got '2.5'");
   CHECK(error_of(base + "Scheme:\n  kernel: quintic\n").find("p.yml:13: Scheme:kernel: 'quintic' is none of") == 0);
   // A required key missing, a key twice, a list where a value belongs, a section that is refused.

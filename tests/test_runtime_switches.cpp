@@ -149,6 +149,7 @@ Figures run(const Case& c) {
   prm.physics = c.physics;
   prm.force.conductivity.alpha_u = c.alpha_u;
   prm.force.xsph.epsilon = c.epsilon;
+  prm.switches.alpha_initial = 1.0;  // the old engine's start value (it had no other)
   Box<3> box;
   box.periodic = {true, true, true};
   Simulation<AllChoices> sim(lattice<AllChoices::Particles>(), prm, box);

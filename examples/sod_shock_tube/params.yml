@@ -37,6 +37,7 @@ SPH:
   CFL_condition: 0.3
   viscosity_alpha: 1
   viscosity_alpha_min: 0.1
+  viscosity_alpha_initial: 1  # the tube holds a discontinuity at t = 0 (the program's start value)
 
 InitialConditions:
   file_name: sod.hdf5

@@ -295,7 +295,7 @@ void Simulation<Scene>::start() {
   const SerialBelow serial(p_.size());
   if constexpr (F.alpha)
     std::fill(p_.alpha.begin(), p_.alpha.end(),
-              prm_.physics.evolves_alpha() ? prm_.switches.alpha_initial
+              prm_.physics.evolves_alpha() ? prm_.switches.initial_alpha(cullen_dehnen())
               : prm_.physics.viscosity     ? prm_.force.viscosity.alpha
                                            : S(0));
   if constexpr (F.alpha_rate) std::fill(p_.dalpha.begin(), p_.dalpha.end(), S(0));

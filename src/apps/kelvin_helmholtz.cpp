@@ -24,7 +24,9 @@
 // iad, Garcia-Senz et al. 2012) and no artificial conductivity (--conductivity 0). With the
 // kernel gradient a contact with a density jump needs Price's (2008, J. Comput. Phys. 227,
 // 10040) conductivity to mix (--gradients standard --conductivity 1, the defaults before issue
-// 19); with IAD the conductivity only damps the mode. Measured with the defaults before issue
+// 19); with IAD the conductivity only damps the mode. The switch starts at rest (alpha = 0,
+// SwitchParams::alpha_initial unset): started at 1 it stayed on for the first few decay times
+// h/(sigma c) and damped the seed (--alpha-initial 1 gives that start back). Measured with the defaults before issue
 // 19 at 64 across, M(t = 1) was 0.13 of linear theory's with the cubic spline, 0.31 with
 // Wendland C4, 0.47 with the Gaussian (3x the cost): SPH at this resolution smooths the L = 0.025
 // layer over ~2h = 0.04 and grows slower than the layer it was given. Bad

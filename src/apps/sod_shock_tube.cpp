@@ -238,6 +238,7 @@ int run_dim(const HydroFlags& f, const TubeFlags& tf) {
     prm.force.viscosity = d.force.viscosity;
     prm.force.viscosity.beta_follows_alpha = f.viscosity_beta == "switched";
     prm.switches = d.switches;
+    if (f.alpha_initial) prm.switches.alpha_initial = *f.alpha_initial;
     return run_scene<Scene>(f, tf, prm);
   });
 }

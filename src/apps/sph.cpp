@@ -104,6 +104,7 @@ Parameters<Scene> parameters_of(const params::RunConfig& c) {
   prm.force.viscosity.beta = c.viscosity_beta;
   prm.force.viscosity.beta_follows_alpha = c.viscosity_beta_mode == "switched";
   prm.switches.alpha_min = c.viscosity_alpha_min;
+  prm.switches.alpha_initial = c.viscosity_alpha_initial;
   prm.force.conductivity.alpha_u = c.diffusion_alpha;
   prm.force.xsph.epsilon = c.xsph_epsilon;
   prm.time.stepping = c.time_steps == "bins" ? TimeStepping::bins : TimeStepping::global;

@@ -55,6 +55,9 @@ Schema make_schema() {
   key("SPH", "CFL_condition", K::number, false, "0.3", "Courant factor in (0, 1]");
   key("SPH", "viscosity_alpha", K::number, false, "1", "Monaghan (1992) alpha (the largest alpha with a switch)");
   key("SPH", "viscosity_alpha_min", K::number, false, "0.1", "the floor of alpha with a switch");
+  key("SPH", "viscosity_alpha_initial", K::number, false, nullptr,
+      "alpha at the start with a switch (default: the switch at rest: viscosity_alpha_min with morris-monaghan, 0 "
+      "with cullen-dehnen)");
   key("SPH", "diffusion_alpha", K::number, false, "0", "Price (2008) artificial conductivity alpha_u; 0: off");
   // Self-gravity: SWIFT's Gravity section, read when the file has it (optional_sections below).
   key("Gravity", "eta", K::number, true, nullptr,
@@ -201,6 +204,11 @@ RunConfig from(const ParameterFile& pf) {
   c.viscosity_alpha_min = pf.number("SPH", "viscosity_alpha_min");
   require(c.viscosity_alpha_min >= 0 && c.viscosity_alpha_min <= c.viscosity_alpha, pf, "SPH", "viscosity_alpha_min",
           message("must lie in [0, viscosity_alpha = ", c.viscosity_alpha, "]"));
+  if (pf.given("SPH", "viscosity_alpha_initial")) {
+    c.viscosity_alpha_initial = pf.number("SPH", "viscosity_alpha_initial");
+    require(*c.viscosity_alpha_initial >= 0 && *c.viscosity_alpha_initial <= c.viscosity_alpha, pf, "SPH",
+            "viscosity_alpha_initial", message("must lie in [0, viscosity_alpha = ", c.viscosity_alpha, "]"));
+  }
   c.diffusion_alpha = pf.number("SPH", "diffusion_alpha");
   require(c.diffusion_alpha >= 0, pf, "SPH", "diffusion_alpha", "must be >= 0");
 

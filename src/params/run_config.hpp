@@ -5,6 +5,7 @@
 // lists every key, its default and its SWIFT counterpart.
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -38,7 +39,8 @@ struct RunConfig {
   double eta = 1.2;  ///< h = eta (m / rho)^(1/D)
   double cfl = 0.3;
   double viscosity_alpha = 1, viscosity_alpha_min = 0.1, viscosity_beta = 2;
-  double diffusion_alpha = 0;  ///< Price (2008) conductivity alpha_u; 0 = off
+  std::optional<double> viscosity_alpha_initial;  ///< unset: the switch at rest (SwitchParams::initial_alpha)
+  double diffusion_alpha = 0;                     ///< Price (2008) conductivity alpha_u; 0 = off
   // TimeIntegration
   double time_begin = 0, time_end = 0, dt_min = 0, dt_max = 0;
   // Snapshots

@@ -20,6 +20,7 @@
 // Price et al. 2018, PASA 35, e031), and D(div v)/Dt by the difference of div v over the last step.
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "sph/core/errors.hpp"
 
@@ -27,9 +28,20 @@ namespace sph {
 
 template <class S = double>
 struct SwitchParams {
-  S alpha_min = S(0.1);    ///< Morris-Monaghan floor (Cullen-Dehnen decays to alpha_loc >= 0)
-  S sigma = S(0.1);        ///< decay rate: tau = h/(sigma c)
-  S alpha_initial = S(1);  ///< alpha_i at start (evolving switches)
+  S alpha_min = S(0.1);  ///< Morris-Monaghan floor (Cullen-Dehnen decays to alpha_loc >= 0)
+  S sigma = S(0.1);      ///< decay rate: tau = h/(sigma c)
+  /// alpha_i at the start (evolving switches). Unset: the switch starts at rest, at its floor
+  /// (initial_alpha), and rises where it detects compression; the Phantom code's default start
+  /// with the Cullen-Dehnen switch is alpha = 0 too (Price et al. 2018, PASA 35, e031).
+  /// Initial conditions with a discontinuity at t = 0 set it (the shock tubes start at 1).
+  std::optional<S> alpha_initial;
+
+  /// The start value: alpha_initial, else alpha_min (Morris-Monaghan) or 0 (Cullen-Dehnen, whose
+  /// alpha decays towards alpha_loc >= 0 and has no floor).
+  S initial_alpha(bool cullen_dehnen) const {
+    if (alpha_initial) return *alpha_initial;
+    return cullen_dehnen ? S(0) : alpha_min;
+  }
 
   void validate(S alpha_max) const {
     if (!(alpha_min >= S(0)) || !(alpha_min <= alpha_max))
@@ -37,8 +49,8 @@ struct SwitchParams {
           message("SwitchParams: alpha_min = ", alpha_min, " (must lie in [0, alpha_max = ", alpha_max, "])"));
     if (!(sigma > S(0)) || !std::isfinite(sigma))
       throw InputError(message("SwitchParams: sigma = ", sigma, " (must be positive)"));
-    if (!(alpha_initial >= S(0)) || !std::isfinite(alpha_initial))
-      throw InputError(message("SwitchParams: alpha_initial = ", alpha_initial, " (must be >= 0)"));
+    if (alpha_initial && (!(*alpha_initial >= S(0)) || !std::isfinite(*alpha_initial)))
+      throw InputError(message("SwitchParams: alpha_initial = ", *alpha_initial, " (must be >= 0)"));
   }
 };
 

@@ -76,9 +76,10 @@ struct HydroFlags {
   std::string conductivity_text;         ///< as given: a number >= 0, true/on/yes (1) or false/off/no (0)
   double xsph = 0;                       ///< XSPH epsilon; 0 = off
   double cfl = 0.3;
-  std::string time_steps = "global";  ///< global | bins (integrate/time_bins.hpp)
-  double corrector = 0;               ///< velocity corrector tolerance (TimestepParams; 0 = off)
-  std::optional<double> t_end;        ///< default: per example
+  std::optional<double> alpha_initial;  ///< alpha_i at t = 0 with an evolving switch (SwitchParams)
+  std::string time_steps = "global";    ///< global | bins (integrate/time_bins.hpp)
+  double corrector = 0;                 ///< velocity corrector tolerance (TimestepParams; 0 = off)
+  std::optional<double> t_end;          ///< default: per example
   double gamma = 5.0 / 3.0;
   std::string out;  ///< default: output/<program>
   int snapshots = 1;
@@ -124,6 +125,9 @@ inline void add_hydro_flags(CommandLine& cl, HydroFlags& f, const std::string& p
       .optional_value("1", "[ALPHA_U|true|false]");
   cl.add("--xsph", f.xsph, "XSPH drift epsilon in [0, 1] (0: off)").show_default();
   cl.add("--cfl", f.cfl, "Courant factor C in dt = C h / v_sig, 0 < C <= 1").show_default();
+  cl.add("--alpha-initial", f.alpha_initial,
+         "alpha_i at the start with an evolving switch, in [0, 1] (default: the switch at rest, alpha_min = 0.1 "
+         "with morris-monaghan, 0 with cullen-dehnen; sod_shock_tube 1)");
   cl.add("--time-steps", f.time_steps,
          "global (every particle the smallest step) | bins (each its own power-of-two step, with the "
          "limiter and wake-up)")
@@ -163,6 +167,8 @@ inline std::optional<FlagError> check_hydro_flags(HydroFlags& f) {
     return FlagError{"--conductivity", message("alpha_u must be finite and >= 0, got ", f.conductivity)};
   if (!(f.xsph >= 0 && f.xsph <= 1)) return FlagError{"--xsph", message("epsilon must lie in [0, 1], got ", f.xsph)};
   if (!(f.cfl > 0 && f.cfl <= 1)) return FlagError{"--cfl", message("must satisfy 0 < cfl <= 1, got ", f.cfl)};
+  if (f.alpha_initial && !(*f.alpha_initial >= 0 && *f.alpha_initial <= 1))
+    return FlagError{"--alpha-initial", message("must lie in [0, 1], got ", *f.alpha_initial)};
   if (f.t_end && (!(*f.t_end > 0) || !finite(*f.t_end)))
     return FlagError{"--t-end", message("must be finite and > 0, got ", *f.t_end)};
   if (!(f.gamma > 1) || !finite(f.gamma)) return FlagError{"--gamma", message("must be finite and > 1, got ", f.gamma)};
@@ -241,6 +247,7 @@ Parameters<Scene> make_parameters(const HydroFlags& f, Physics base) {
   prm.force.conductivity.alpha_u = f.conductivity;
   prm.force.xsph.epsilon = f.xsph;
   prm.force.viscosity.beta_follows_alpha = f.viscosity_beta == "switched";
+  if (f.alpha_initial) prm.switches.alpha_initial = *f.alpha_initial;
   return prm;
 }
 
@@ -296,6 +303,8 @@ template <class Scene>
 io::SnapshotInfo snapshot_info(const std::string& program, const HydroFlags& f,
                                std::map<std::string, std::string> params) {
   for (auto& [k, v] : physics_flags<Scene>(f)) params.emplace(k, v);
+  // Only the start reads it (a restart takes alpha_i from the snapshot), so it is no Flags: entry.
+  if (f.alpha_initial) params.emplace("Start:alpha_initial", message(*f.alpha_initial));
   return io::SnapshotInfo{.scene = program, .params = std::move(params)};
 }
 
