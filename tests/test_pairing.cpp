@@ -70,7 +70,7 @@ struct Lcg {
 };
 
 template <class Sc>
-std::pair<Pairing, Pairing> relax(double t_end) {
+std::pair<Pairing, Pairing> relax(double t_end, Gradients gradients = Gradients::standard) {
   Box<3, double> box;
   box.periodic = all_periodic;
   typename Sc::Particles p;
@@ -92,6 +92,7 @@ std::pair<Pairing, Pairing> relax(double t_end) {
   Parameters<Sc> prm;
   prm.eos.gamma = gamma_;
   prm.physics = inviscid;
+  prm.physics.gradients = gradients;
   prm.h.eta = 2.0;
   const Pairing before = pairing(p, box);
   Simulation<Sc> sim(p, prm, box);
@@ -119,6 +120,24 @@ TEST_CASE(
   CHECK(m4.min_separation < 0.3);
   CHECK(m4.paired > 0.3);
   // C2: the lattice stays regular, no particle closer than 0.7 dx to another.
+  CHECK(c2.min_separation > 0.7);
+  CHECK(c2.paired == 0);
+}
+
+TEST_CASE("Pairing with IAD gradients (Garcia-Senz et al. 2012): the kernel decides, as with the kernel gradient",
+          "[stability][pairing]") {
+  // IAD replaces grad W in the forces by C_i (r_j - r_i) W_ij (physics/iad.hpp), but the pairing
+  // comes from the kernel's shape: measured at t = 5, M4 0.055 dx and 61 % paired, C2 0.74 dx and
+  // none paired, as with the kernel gradient above.
+  const auto [m4_0, m4] = relax<Lattice<CubicSpline>>(5.0, Gradients::iad);
+  const auto [c2_0, c2] = relax<Lattice<WendlandC2>>(5.0, Gradients::iad);
+  INFO("IAD, min separation / dx: M4 " << m4_0.min_separation << " -> " << m4.min_separation << " (paired " << m4.paired
+                                       << "), C2 " << c2_0.min_separation << " -> " << c2.min_separation << " (paired "
+                                       << c2.paired << ")");
+  CHECK(m4_0.min_separation > 0.8);
+  CHECK(c2_0.min_separation > 0.8);
+  CHECK(m4.min_separation < 0.3);
+  CHECK(m4.paired > 0.3);
   CHECK(c2.min_separation > 0.7);
   CHECK(c2.paired == 0);
 }
