@@ -100,20 +100,14 @@ std::pair<Pairing, Pairing> relax(double t_end, Gradients gradients = Gradients:
   return {before, pairing(sim.particles(), box)};
 }
 
-}  // namespace
-
-TEST_CASE(
-    "Pairing instability: M4 at 268 neighbours pairs particles up, Wendland C2 at the same "
-    "neighbour number keeps them apart (Dehnen & Aly 2012)",
-    "[stability][pairing]") {
-  // t = 5: five sound crossings of the box, 50 of the lattice spacing. Measured: M4 0.61 dx at
-  // t = 2, pairs from t = 3 on, min 0.07 dx and 68 % paired at t = 5; C2 0.77 ... 0.83 dx
-  // throughout.
-  const auto [m4_0, m4] = relax<Lattice<CubicSpline>>(5.0);
-  const auto [c2_0, c2] = relax<Lattice<WendlandC2>>(5.0);
-  INFO("min separation / dx: M4 " << m4_0.min_separation << " -> " << m4.min_separation << " (paired " << m4.paired
-                                  << "), C2 " << c2_0.min_separation << " -> " << c2.min_separation << " (paired "
-                                  << c2.paired << ")");
+/// Relax the noisy lattice to t = 5 with M4 and with Wendland C2 and check that M4 pairs up and
+/// C2 stays regular: five sound crossings of the box, 50 of the lattice spacing.
+void check_m4_pairs_c2_holds(Gradients gradients) {
+  const auto [m4_0, m4] = relax<Lattice<CubicSpline>>(5.0, gradients);
+  const auto [c2_0, c2] = relax<Lattice<WendlandC2>>(5.0, gradients);
+  INFO(name_of(gradients) << " gradients, min separation / dx: M4 " << m4_0.min_separation << " -> "
+                          << m4.min_separation << " (paired " << m4.paired << "), C2 " << c2_0.min_separation << " -> "
+                          << c2.min_separation << " (paired " << c2.paired << ")");
   CHECK(m4_0.min_separation > 0.8);
   CHECK(c2_0.min_separation > 0.8);
   // M4: pairs form (closer than dx/2) for a sizeable fraction of the particles.
@@ -124,22 +118,23 @@ TEST_CASE(
   CHECK(c2.paired == 0);
 }
 
+}  // namespace
+
+TEST_CASE(
+    "Pairing instability: M4 at 268 neighbours pairs particles up, Wendland C2 at the same "
+    "neighbour number keeps them apart (Dehnen & Aly 2012)",
+    "[stability][pairing]") {
+  // Measured: M4 0.61 dx at t = 2, pairs from t = 3 on, min 0.07 dx and 68 % paired at t = 5;
+  // C2 0.77 ... 0.83 dx throughout.
+  check_m4_pairs_c2_holds(Gradients::standard);
+}
+
 TEST_CASE("Pairing with IAD gradients (Garcia-Senz et al. 2012): the kernel decides, as with the kernel gradient",
           "[stability][pairing]") {
   // IAD replaces grad W in the forces by C_i (r_j - r_i) W_ij (physics/iad.hpp), but the pairing
   // comes from the kernel's shape: measured at t = 5, M4 0.055 dx and 61 % paired, C2 0.74 dx and
   // none paired, as with the kernel gradient above.
-  const auto [m4_0, m4] = relax<Lattice<CubicSpline>>(5.0, Gradients::iad);
-  const auto [c2_0, c2] = relax<Lattice<WendlandC2>>(5.0, Gradients::iad);
-  INFO("IAD, min separation / dx: M4 " << m4_0.min_separation << " -> " << m4.min_separation << " (paired " << m4.paired
-                                       << "), C2 " << c2_0.min_separation << " -> " << c2.min_separation << " (paired "
-                                       << c2.paired << ")");
-  CHECK(m4_0.min_separation > 0.8);
-  CHECK(c2_0.min_separation > 0.8);
-  CHECK(m4.min_separation < 0.3);
-  CHECK(m4.paired > 0.3);
-  CHECK(c2.min_separation > 0.7);
-  CHECK(c2.paired == 0);
+  check_m4_pairs_c2_holds(Gradients::iad);
 }
 
 }  // namespace test_pairing
