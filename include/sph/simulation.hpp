@@ -212,6 +212,11 @@ class Simulation {
   /// The rates a kick advances besides v and u under this run's choices.
   KickRates rates() const { return {prm_.physics.rates_alpha(), prm_.physics.density == DensityMethod::continuity}; }
   bool cullen_dehnen() const { return prm_.physics.active_switch() == ViscositySwitch::cullen_dehnen; }
+  /// Gas and collisionless particles: what decides whether a step runs on one thread (SerialBelow).
+  std::size_t all_particles() const {
+    if constexpr (F.gravity) return p_.size() + gravity_.stars.size();
+    else return p_.size();
+  }
 
   void density_pass(bool initial, S predict_dt, const ParticleSet& active, const S* dt_each);
 
@@ -292,7 +297,7 @@ Simulation<Scene>::Simulation(P gas, Collisionless<S> stars, Parameters<Scene> p
 template <class Scene>
 void Simulation<Scene>::start() {
   validate_setup();
-  const SerialBelow serial(p_.size());
+  const SerialBelow serial(all_particles());
   if constexpr (F.alpha)
     std::fill(p_.alpha.begin(), p_.alpha.end(),
               prm_.physics.evolves_alpha() ? prm_.switches.initial_alpha(cullen_dehnen())
@@ -385,7 +390,7 @@ typename Simulation<Scene>::S Simulation<Scene>::step_with(S dt, bool landing, d
   if (!(dt > S(0)) || !std::isfinite(dt))
     throw InstabilityError(message("step ", state_.step + 1, " (t = ", state_.time, "): time step dt = ", dt,
                                    " is not positive and finite"));
-  const SerialBelow serial(p_.size());
+  const SerialBelow serial(all_particles());
   if (prm_.keep_last_good) {
     backup_ = p_;
     backup_state_ = state_;
@@ -495,7 +500,7 @@ typename Simulation<Scene>::S Simulation<Scene>::bin_step(double t) {
     throw InputError(message("Simulation::step_towards(", t, "): the time bins are between synchronisation points ",
                              "until t = ", b.line.t_end, ", so an earlier target cannot be reached exactly"));
   const std::size_t n = p_.size();
-  const SerialBelow serial(n);
+  const SerialBelow serial(all_particles());
   if (prm_.keep_last_good) {
     backup_ = p_;
     backup_state_ = state_;
