@@ -1,7 +1,8 @@
 #pragma once
 // The self-gravitating set-ups the gravity tests share (test_gravity_physics, test_time_bins_gravity):
 // an open box, the raw Plummer sample as collisionless particles, Evrard's gas sphere (the
-// programs' set-up, src/problems/evrard.hpp), a mixed set of both, and Lagrangian radii.
+// programs' set-up, src/problems/evrard.hpp), a mixed set of both, Lagrangian radii, and the
+// gravity sources of a point set softened alike (test_gravity_tree, test_gravity_local too).
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -13,9 +14,24 @@
 #include "problems/evrard.hpp"
 #include "sph/core/box.hpp"
 #include "sph/gravity/collisionless.hpp"
+#include "sph/gravity/softening.hpp"
+#include "sph/gravity/sources.hpp"
 #include "sph/ics/spheres.hpp"
 
 namespace sph::test {
+
+/// The gravity sources of points s (anything with x, m and size()) in their own order, each
+/// softened with the Plummer-equivalent epsilon of Kernel's softened law.
+template <class Kernel, class Points>
+GravitySources<double> equally_softened(const Points& s, double epsilon) {
+  GravitySources<double> src;
+  src.resize(s.size());
+  src.x = s.x;
+  src.m = s.m;
+  std::fill(src.h.begin(), src.h.end(), SoftenedGravity<Kernel>::plummer_equivalent_h(epsilon));
+  for (std::size_t i = 0; i < s.size(); ++i) src.origin[i] = i;
+  return src;
+}
 
 inline Box<3> open_box(double half) {
   Box<3> b;

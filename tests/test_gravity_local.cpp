@@ -15,6 +15,7 @@
 #include <random>
 #include <vector>
 
+#include "gravity_test_support.hpp"
 #include "sph/gravity/local_expansion.hpp"
 #include "sph/gravity/multipoles.hpp"
 #include "sph/gravity/tree_gravity.hpp"
@@ -130,15 +131,7 @@ TEST_CASE("local expansion of a node with a quadrupole approaches its multipole 
 TEST_CASE("tree gravity of a 1e5-particle Plummer sphere matches direct summation on a sample", "[gravity][tree]") {
   const std::size_t n = 100000;
   const double eps = 0.01;
-  const auto pts = sph::ics::plummer_sphere(n, 21);
-  sph::GravitySources<double> src;
-  src.resize(n);
-  src.x = pts.x;
-  src.m = pts.m;
-  for (std::size_t i = 0; i < n; ++i) {
-    src.h[i] = Law::plummer_equivalent_h(eps);
-    src.origin[i] = i;
-  }
+  const auto src = sph::test::equally_softened<Kernel>(sph::ics::plummer_sphere(n, 21), eps);
   sph::GravityParams<double> prm;
   prm.theta = 0.5;
   prm.quadrupole = true;

@@ -77,14 +77,7 @@ TEST_CASE("a collisionless Plummer sphere stays in equilibrium", "[gravity][phys
   // A finite sample is not exactly in virial equilibrium: scale its velocities so that
   // 2K = |W| with W of the softened law by direct summation (the oracle, not the run).
   {
-    sph::GravitySources<double> src;
-    src.resize(n);
-    src.x = stars.x;
-    src.m = stars.m;
-    for (std::size_t i = 0; i < n; ++i) {
-      src.h[i] = sph::SoftenedGravity<Scene::Kernel>::plummer_equivalent_h(eps);
-      src.origin[i] = i;
-    }
+    const auto src = sph::test::equally_softened<Scene::Kernel>(stars, eps);
     const auto g = sph::direct_gravity<Scene::Kernel>(src, 1.0);
     double W = 0, K = 0;
     for (std::size_t i = 0; i < n; ++i) {

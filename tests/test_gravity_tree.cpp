@@ -15,6 +15,7 @@
 #include <omp.h>
 #endif
 
+#include "gravity_test_support.hpp"
 #include "sph/gravity/direct.hpp"
 #include "sph/gravity/tree_gravity.hpp"
 #include "sph/ics/spheres.hpp"
@@ -28,13 +29,7 @@ using Kernel = sph::CubicSpline<3>;
 using Law = sph::SoftenedGravity<Kernel>;
 
 sph::GravitySources<double> sources_of(const sph::ics::SpherePoints& s, double epsilon) {
-  sph::GravitySources<double> src;
-  src.resize(s.size());
-  src.x = s.x;
-  src.m = s.m;
-  std::fill(src.h.begin(), src.h.end(), Law::plummer_equivalent_h(epsilon));
-  for (std::size_t i = 0; i < s.size(); ++i) src.origin[i] = i;
-  return src;
+  return sph::test::equally_softened<Kernel>(s, epsilon);
 }
 
 /// Plummer sphere, 10^4 particles, epsilon = 0.01 (Henon units).

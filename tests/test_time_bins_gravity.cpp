@@ -166,14 +166,7 @@ TEST_CASE("a collisionless Plummer sphere on bins stays in equilibrium", "[gravi
   const double eps = 0.02, a = 3 * std::numbers::pi / 16;
   auto stars = plummer_sample(n, 42);
   {  // 2K = |W| with W of the softened law by direct summation (the oracle, not the run)
-    sph::GravitySources<double> src;
-    src.resize(n);
-    src.x = stars.x;
-    src.m = stars.m;
-    for (std::size_t i = 0; i < n; ++i) {
-      src.h[i] = sph::SoftenedGravity<Scene::Kernel>::plummer_equivalent_h(eps);
-      src.origin[i] = i;
-    }
+    const auto src = sph::test::equally_softened<Scene::Kernel>(stars, eps);
     const auto g = sph::direct_gravity<Scene::Kernel>(src, 1.0);
     double W = 0, K = 0;
     for (std::size_t i = 0; i < n; ++i) {
