@@ -266,6 +266,19 @@ def case_disk_full_restart(s, rng):
     print(f"ok: status 5 '{line}'; no file left")
 
 
+def wait_stopped(p):
+    """Return once the process has stopped (state T in /proc), or has ended."""
+    deadline = time.monotonic() + 10
+    while p.poll() is None and time.monotonic() < deadline:
+        try:
+            with open(f"/proc/{p.pid}/stat") as f:
+                if f.read().rsplit(")", 1)[1].split()[0] in ("T", "t"):
+                    return
+        except OSError:
+            return
+        time.sleep(0.0005)
+
+
 def run_user():
     return NOBODY if os.geteuid() == 0 else None
 
@@ -273,7 +286,11 @@ def run_user():
 def case_unwritable(s, rng):
     del rng
     user = run_user()
-    for attempt in range(3):
+    # The directory changes between two writes. A run stopped with a temporary file open is
+    # part-way through a write (the rename would fail, and the temporary could not be removed
+    # from a read-only directory): that attempt runs on untouched, as does one that finished
+    # before the stop, and the next attempt tries again.
+    for attempt in range(10):
         name = f"unwritable{attempt}"
         out = s.out(name)
         os.makedirs(out)
@@ -281,12 +298,17 @@ def case_unwritable(s, rng):
             os.chown(out, user, user)
         p = s.start(s.params, name, user=user, wait_for="sod_0001.hdf5")
         p.send_signal(signal.SIGSTOP)
-        os.chmod(out, 0o555)
+        wait_stopped(p)
+        between_writes = not snapshots(out)[1]
+        if between_writes:
+            os.chmod(out, 0o555)
         p.send_signal(signal.SIGCONT)
         _, err = p.communicate()
         os.chmod(out, 0o755)
-        if p.returncode != 0:
-            break  # else it had finished before the directory changed (a loaded machine): again
+        if between_writes and p.returncode != 0:
+            break
+    else:
+        fail("in 10 attempts no run was stopped between two writes before it finished")
     if p.returncode != 5:
         fail(f"status {p.returncode}, expected 5: {err}")
     line = one_error_line(err, r"output failed during the run: .*cannot create a file in directory.*Permission denied")
