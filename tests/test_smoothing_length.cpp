@@ -6,15 +6,18 @@
 
 #include <atomic>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include "sph/core/box.hpp"
 #include "sph/core/particles.hpp"
 #include "sph/kernels.hpp"
 #include "sph/physics/smoothing_length.hpp"
 #include "sph/tree/brute_force.hpp"
+#include "sph/tree/octree.hpp"
 
 namespace test_smoothing_length {
 
@@ -128,6 +131,49 @@ TEST_CASE("h converges to 1e-5 relative on random sets with unequal masses in op
   }
 }
 
+TEST_CASE("the neighbour cache holds every neighbour inside the support from starts near and off the solution") {
+  // The octree gathers within cache_margin * support * h (the h it was built with); the cache keeps
+  // those within keep_margin * support * h_start, and a particle whose h outgrows that is gathered
+  // again. Starts 3 % and 10 % too small need the second gather; either way the density the caller
+  // sums over the cache at the converged h is the all-pairs one, and h solves h = eta (m/rho)^(1/3).
+  using K = CubicSpline<3>;
+  const auto box = unit_box<3>(true);
+  Particles<3> solved = random_set<3>(400, 5, 0, 1);
+  for (std::size_t i = 0; i < solved.size(); ++i) solved.id[i] = static_cast<long long>(i);
+  {
+    BruteForce<3> bf;
+    bf.build(solved, box);
+    solve_density_h<K>(solved, bf, SmoothingLengthParams<double>{}, [](Index, const auto&, double) {});
+  }
+  for (double keep : {1.0, 1.02})
+    for (double f : {1.0, 0.99, 0.97, 0.9, 1.05}) {
+      Particles<3> q = solved;
+      Octree<3> tree;
+      tree.build(q, box);  // reorders q, with the solved h
+      SmoothingLengthParams<double> prm;
+      prm.keep_margin = keep;
+      std::vector<double> cache_rho(q.size(), -1);
+      solve_density_h<K>(
+          q, tree, prm,
+          [&](Index i, const auto& cache, double h) {
+        double rho = 0;
+        for (const auto& e : cache) rho += e.m * K::W(e.r, h);
+        cache_rho[i] = rho;
+          },
+          [&](Index i) { return f * q.h[i]; });
+      double worst = 0;
+      for (std::size_t i = 0; i < q.size(); ++i) {
+        INFO("keep_margin " << keep << ", start " << f << " h, particle " << i);
+        const double rho = all_pairs_density<K, 3>(q, box, i, q.h[i]);
+        REQUIRE(cache_rho[i] == Approx(rho).epsilon(1e-12));
+        REQUIRE(q.rho[i] == Approx(rho).epsilon(1e-12));
+        worst = std::max(worst, std::abs(1.2 * std::cbrt(q.m[i] / rho) - q.h[i]) / q.h[i]);
+      }
+      INFO("keep_margin " << keep << ", start " << f << " h: worst |h - eta (m/rho)^(1/3)|/h = " << worst);
+      CHECK(worst <= 1e-7);
+    }
+}
+
 TEST_CASE("eta = 1.2 gives about 58 neighbours inside 2h for M4 on a 3-D lattice") {
   auto p = lattice_set<3>(10);
   const auto box = unit_box<3>(true);
@@ -171,6 +217,9 @@ TEST_CASE("smoothing-length parameters out of range are refused") {
   prm = {};
   prm.cache_margin = 0.5;
   CHECK_THROWS_WITH(prm.validate(), Catch::Contains("cache_margin"));
+  prm = {};
+  prm.keep_margin = 0.5;
+  CHECK_THROWS_WITH(prm.validate(), Catch::Contains("keep_margin = 0.5"));
 }
 
 }  // namespace test_smoothing_length

@@ -10,11 +10,12 @@
 //   |eta (m_i/rho(h))^(1/D) - h| <= tolerance * h,
 // and rho_i, Omega_i are then the sums at that very h (density.hpp), so h and rho agree exactly.
 //
-// Neighbours are gathered once per particle, by the finder's grouped walk, into a small
-// per-thread cache of radius margin * support * h (no full neighbour lists are stored); the
-// iterations then run over the cache, which is refilled by a walk of the particle's own only when
-// h grows past it. After convergence the caller's `then(i, cache, h_i)` sees the cached
-// neighbours (used for velocity gradients and the continuity rate).
+// Neighbours are gathered once per particle, by the finder's grouped walk within
+// cache_margin * support * h (h as the tree was built), into a small per-thread cache that keeps
+// those within keep_margin * support * h_start (no full neighbour lists are stored; the entries
+// beyond the support add nothing to the sums but cost as much as the others). The iterations run
+// over the cache, which is refilled by a walk of the particle's own only when h grows past it. After convergence the
+// caller's `then(i, cache, h_i)` sees the cached neighbours (used for velocity gradients and the continuity rate).
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -38,7 +39,8 @@ struct SmoothingLengthParams {
   S eta = S(1.2);            ///< h = eta (m/rho)^(1/D)
   S tolerance = S(1e-8);     ///< relative tolerance on h
   int max_iterations = 100;  ///< Newton + bisection iterations per particle before giving up
-  S cache_margin = S(1.1);   ///< neighbour cache radius, in units of support * h
+  S cache_margin = S(1.1);   ///< the gathering walk's radius, in units of support * h (the tree's h)
+  S keep_margin = S(1.02);   ///< the cache keeps those within keep_margin * support * h_start
 
   void validate() const {
     if (!(eta > S(0)) || !std::isfinite(eta))
@@ -48,6 +50,8 @@ struct SmoothingLengthParams {
     if (max_iterations < 1) throw InputError(message("SmoothingLengthParams: max_iterations = ", max_iterations));
     if (!(cache_margin >= S(1)))
       throw InputError(message("SmoothingLengthParams: cache_margin = ", cache_margin, " (must be >= 1)"));
+    if (!(keep_margin >= S(1)) || !std::isfinite(keep_margin))
+      throw InputError(message("SmoothingLengthParams: keep_margin = ", keep_margin, " (must be >= 1)"));
   }
 };
 
@@ -79,20 +83,32 @@ class NeighbourCache {
     r_.push_back(std::sqrt(r2));
     m_.push_back(m);
   }
-  /// The neighbours of a finder's span, with the masses m[j].
-  void assign(const NeighbourSpan<D, S>& s, const S* m) {
+  /// The neighbours of a finder's span closer than sqrt(r2_max), in the span's order, with the
+  /// masses m[j].
+  void assign(const NeighbourSpan<D, S>& s, const S* m, S r2_max) {
     const std::size_t n = s.count;
-    j_.assign(s.j, s.j + n);
-    for (int d = 0; d < D; ++d) rij_[d].assign(s.rij[d], s.rij[d] + n);
-    r2_.assign(s.r2, s.r2 + n);
-    r_.resize(n);
-    m_.resize(n);
+    j_.resize(n);
+    for (auto& r : rij_) r.resize(n);
+    r2_.resize(n);
+    std::size_t c = 0;
+    for (std::size_t k = 0; k < n; ++k) {  // every entry is written, the kept ones advance c
+      const S r2 = s.r2[k];
+      j_[c] = s.j[k];
+      for (int d = 0; d < D; ++d) rij_[static_cast<std::size_t>(d)][c] = s.rij[d][k];
+      r2_[c] = r2;
+      c += r2 < r2_max ? 1 : 0;
+    }
+    j_.resize(c);
+    for (auto& r : rij_) r.resize(c);
+    r2_.resize(c);
+    r_.resize(c);
+    m_.resize(c);
     S* r = r_.data();
     S* mm = m_.data();
-    const S* r2 = s.r2;
-    const std::uint32_t* j = s.j;
+    const S* r2 = r2_.data();
+    const std::uint32_t* j = j_.data();
 #pragma omp simd
-    for (std::size_t k = 0; k < n; ++k) {
+    for (std::size_t k = 0; k < c; ++k) {
       r[k] = std::sqrt(r2[k]);
       mm[k] = m[j[k]];
     }
@@ -245,8 +261,9 @@ bool solve_one_h(P& p, const Finder& finder, const SmoothingLengthParams<typenam
 /// then(i, cache, h_i) with the neighbours within the cache radius (a superset of those within
 /// support * h_i). Throws InstabilityError if a particle does not converge.
 ///
-/// The neighbours are gathered by the finder's grouped walk, for_spans(active, margin * support,
-/// gather), into a cache per thread, and i is solved on that thread. A
+/// The neighbours are gathered by the finder's grouped walk, for_spans(active, cache_margin *
+/// support, gather); a cache per thread keeps those within keep_margin * support * start(i), and
+/// i is solved on that thread. A
 /// particle whose h outgrows the cache gathers its neighbours again by a walk of its own. Each
 /// i's result depends only on its neighbours in the finder's fixed order, not on the thread.
 ///
@@ -264,15 +281,15 @@ void solve_density_h(P& p, const Finder& finder, const SmoothingLengthParams<typ
   constexpr int D = P::dim;
   using Cache = NeighbourCache<D, S>;
   detail::FirstFailure fail;
-  const S margin_support = prm.cache_margin * Kernel::support;
+  const S margin_support = prm.cache_margin * Kernel::support, keep_support = prm.keep_margin * Kernel::support;
   finder.for_spans(
       active, margin_support, Query::gather, [] { return Cache{}; },
       [&](Cache& cache, const NeighbourSpan<D, S>& s) {
     const Index i = s.i;
-    cache.assign(s, p.m.data());
     const S h0 = start(i);
-    if (detail::solve_one_h<Kernel>(p, finder, prm, i, cache, margin_support * p.h[i], h0, fail))
-      then(i, cache, p.h[i]);
+    const S radius = std::min(margin_support * p.h[i], keep_support * h0);
+    cache.assign(s, p.m.data(), radius * radius);
+    if (detail::solve_one_h<Kernel>(p, finder, prm, i, cache, radius, h0, fail)) then(i, cache, p.h[i]);
       });
   if (fail.index >= 0) throw InstabilityError(fail.what);
 }
