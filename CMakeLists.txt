@@ -40,7 +40,11 @@ target_include_directories(sph INTERFACE
 target_link_libraries(sph INTERFACE Eigen3::Eigen hwy::hwy)
 # No errno from math functions: std::sqrt and friends then compile to one instruction, which is
 # what lets the loops over a particle's neighbours vectorise (nothing here reads errno).
-target_compile_options(sph INTERFACE $<$<COMPILE_LANG_AND_ID:CXX,GNU,Clang>:-fno-math-errno>)
+# No trapping floating-point operations (Clang's default, not GCC's): GCC otherwise turns
+# max(0, 2 - q)^3 in the kernels into a branch it may not execute speculatively, and the loops
+# over neighbours stay scalar. Nothing here enables or reads floating-point exceptions; the
+# results keep IEEE semantics (no reassociation, no contraction beyond the compiler's default).
+target_compile_options(sph INTERFACE $<$<COMPILE_LANG_AND_ID:CXX,GNU,Clang>:-fno-math-errno -fno-trapping-math>)
 if(OpenMP_CXX_FOUND)
   target_link_libraries(sph INTERFACE OpenMP::OpenMP_CXX)
 endif()
