@@ -6,7 +6,9 @@
 // name and flushes the directory entry. A writer that crashes, is killed (kill -9) or runs out of
 // disk before the commit leaves the previous file under the final name untouched; the temporary
 // file is removed when the write fails with an exception, and stays behind (hidden, named
-// ".<name>.tmp-<pid>-<n>") only when the process dies outright.
+// ".<name>.tmp-<pid>-<n>") only when the process dies outright, or when the directory stops
+// being writable after the temporary was created (then neither the rename nor the removal can
+// happen).
 #include <fcntl.h>
 #include <unistd.h>
 
