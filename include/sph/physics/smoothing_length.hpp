@@ -14,8 +14,9 @@
 // cache_margin * support * h (h as the tree was built), into a small per-thread cache that keeps
 // those within keep_margin * support * h_start (no full neighbour lists are stored; the entries
 // beyond the support add nothing to the sums but cost as much as the others). The iterations run
-// over the cache, which is refilled by a walk of the particle's own only when h grows past it. After convergence the
-// caller's `then(i, cache, h_i)` sees the cached neighbours (used for velocity gradients and the continuity rate).
+// over the cache, which is refilled by a walk of the particle's own only when h grows past it.
+// After convergence the caller's `then(i, cache, h_i)` sees the cached neighbours (used for
+// velocity gradients and the continuity rate).
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -263,9 +264,9 @@ bool solve_one_h(P& p, const Finder& finder, const SmoothingLengthParams<typenam
 ///
 /// The neighbours are gathered by the finder's grouped walk, for_spans(active, cache_margin *
 /// support, gather); a cache per thread keeps those within keep_margin * support * start(i), and
-/// i is solved on that thread. A
-/// particle whose h outgrows the cache gathers its neighbours again by a walk of its own. Each
-/// i's result depends only on its neighbours in the finder's fixed order, not on the thread.
+/// i is solved on that thread. A particle whose h outgrows the cache gathers its neighbours again
+/// by a walk of its own. Each i's result depends only on its neighbours in the finder's fixed
+/// order, not on the thread.
 ///
 /// start(i) gives the first h of particle i's iteration (any positive value; the finder's
 /// gather radius stays margin * support * p.h[i], the h it was built with). A good guess saves
