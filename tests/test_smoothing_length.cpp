@@ -139,7 +139,6 @@ TEST_CASE("the neighbour cache holds every neighbour inside the support from sta
   using K = CubicSpline<3>;
   const auto box = unit_box<3>(true);
   Particles<3> solved = random_set<3>(400, 5, 0, 1);
-  for (std::size_t i = 0; i < solved.size(); ++i) solved.id[i] = static_cast<long long>(i);
   {
     BruteForce<3> bf;
     bf.build(solved, box);
@@ -167,7 +166,7 @@ TEST_CASE("the neighbour cache holds every neighbour inside the support from sta
         const double rho = all_pairs_density<K, 3>(q, box, i, q.h[i]);
         REQUIRE(cache_rho[i] == Approx(rho).epsilon(1e-12));
         REQUIRE(q.rho[i] == Approx(rho).epsilon(1e-12));
-        worst = std::max(worst, std::abs(1.2 * std::cbrt(q.m[i] / rho) - q.h[i]) / q.h[i]);
+        worst = std::max(worst, std::abs(prm.eta * std::cbrt(q.m[i] / rho) - q.h[i]) / q.h[i]);
       }
       INFO("keep_margin " << keep << ", start " << f << " h: worst |h - eta (m/rho)^(1/3)|/h = " << worst);
       CHECK(worst <= 1e-7);
