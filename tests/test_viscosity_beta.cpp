@@ -74,9 +74,9 @@ TEST_CASE("the viscosity's beta follows the switch's alpha when asked, and is fi
   g.dWi = g.dWj = Kernel::dWdr(0.1, 0.12);
   for (double alpha : {0.0, 0.3, 1.0}) {
     const double al[2] = {alpha, alpha};
-    const sph::ViscosityTerm<1, double, sph::AlphaFrom::per_particle> fixed{m, rho, cs, h, al, nullptr, 1.0, 2.0, 0.01};
-    const sph::ViscosityTerm<1, double, sph::AlphaFrom::per_particle> follows{m,       rho, cs,  h,    al,
-                                                                              nullptr, 1.0, 0.0, 0.01, 2.0};
+    const sph::ViscosityTerm<1, double, sph::AlphaFrom::per_particle> fixed{m, rho, cs, h, al, 1.0, 2.0, 0.01};
+    const sph::ViscosityTerm<1, double, sph::AlphaFrom::per_particle> follows{m,   rho, cs,   h,   al,
+                                                                              1.0, 0.0, 0.01, 1.0, 2.0};
     sph::PairSum<1, double> a, b;
     fixed.pair(fixed.own(0), g, a);
     follows.pair(follows.own(0), g, b);

@@ -11,8 +11,9 @@
 // Outputs: a, du (if the EOS has energy), vxsph (if stored), and vsig_i = max_j v_sig,ij (at
 // least 2 c_i) for the Courant condition.
 //
-// The choices are run-time values; each combination the scene's fields allow is compiled once
-// and picked here, so a term that is off costs nothing in the pair loop.
+// The choices are run-time values. The gradient estimate and where alpha_ij comes from (constant,
+// or per particle) pick one of the compiled pair loops; conductivity and XSPH are switched inside
+// the loop (Switchable, pair_pass.hpp), a branch per pair when they are off.
 #include <tuple>
 #include <vector>
 
@@ -79,47 +80,50 @@ void compute_forces(P& p, const Finder& finder, const Physics& ph, const ForcePa
   // G: the gradient estimate of the pressure and viscosity terms; geo: its geometry term
   auto with_gradients = [&]<Gradients G>(const auto& geo) {
     const PressureTerm<D, S, G> pressure{sc.P.data(), p.m.data(), p.cs.data(), ph.energy, prm.viscosity.beta};
-    auto run = [&](const auto& visc, const auto& cond, const auto& xs) {
+    // Conductivity and XSPH are switched at run time inside one loop (Switchable): a scene
+    // whose fields allow them compiles one pair loop per viscosity variant, not four.
+    const auto cond = [&] {
+      if constexpr (F.energy)
+        return Switchable<ConductivityTerm<D, S>>{{p.m.data(), p.rho.data(), p.u.data(), p.p.data(),
+                                                   prm.conductivity.alpha_u},
+                                                  prm.conductivity.alpha_u > S(0)};
+      else {
+        if (prm.conductivity.alpha_u > S(0))
+          throw InputError("compute_forces: conductivity alpha_u > 0 needs an EOS with internal energy");
+        return NoTerm{};
+      }
+    }();
+    const auto xs = [&] {
+      if constexpr (F.xsph)
+        return Switchable<XsphTerm<Kernel>>{{p.m.data(), p.rho.data(), prm.xsph.epsilon}, prm.xsph.epsilon > S(0)};
+      else {
+        if (prm.xsph.epsilon > S(0))
+          throw InputError("compute_forces: XSPH epsilon > 0 needs the field vxsph (Fields::xsph)");
+        return NoTerm{};
+      }
+    }();
+    auto run = [&](const auto& visc) {
       std::apply(
           [&](const auto&... own) {
         pair_pass<Kernel>(p, finder, active, sc.hinv, vsig, geo, pressure, visc, cond, xs, detail::bound(own, p)...);
           },
           extra);
     };
-    auto with_xsph = [&](const auto& visc, const auto& cond) {
-      if constexpr (F.xsph)
-        if (prm.xsph.epsilon > S(0))
-          return run(visc, cond, XsphTerm<Kernel>{p.m.data(), p.rho.data(), prm.xsph.epsilon});
-      if (prm.xsph.epsilon > S(0))
-        throw InputError("compute_forces: XSPH epsilon > 0 needs the field vxsph (Fields::xsph)");
-      run(visc, cond, NoTerm{});
-    };
-    auto with_conductivity = [&](const auto& visc) {
-      if constexpr (F.energy)
-        if (prm.conductivity.alpha_u > S(0))
-          return with_xsph(visc, ConductivityTerm<D, S>{p.m.data(), p.rho.data(), p.u.data(), p.p.data(),
-                                                        prm.conductivity.alpha_u});
-      if (prm.conductivity.alpha_u > S(0))
-        throw InputError("compute_forces: conductivity alpha_u > 0 needs an EOS with internal energy");
-      with_xsph(visc, NoTerm{});
-    };
     const S *m = p.m.data(), *rho = p.rho.data(), *cs = p.cs.data(), *h = p.h.data();
     if (sw == ViscositySwitch::none)
-      return with_conductivity(
-          ViscosityTerm<D, S, AlphaFrom::constant, G>{m, rho, cs, h, nullptr, nullptr, alpha0, beta, vp.eta2});
+      return run(ViscosityTerm<D, S, AlphaFrom::constant, G>{m, rho, cs, h, nullptr, alpha0, beta, vp.eta2});
+    // The Balsara switch and the evolved alpha are one variant: alpha_ij and beta_ij from the
+    // mean of a per-particle factor (viscosity.hpp, AlphaFrom::per_particle).
+    using PerParticle = ViscosityTerm<D, S, AlphaFrom::per_particle, G>;
     if constexpr (F.velocity_gradients)
-      if (balsara)
-        return with_conductivity(
-            ViscosityTerm<D, S, AlphaFrom::balsara, G>{m, rho, cs, h, nullptr, sc.bal.data(), alpha0, beta, vp.eta2});
+      if (balsara) return run(PerParticle{m, rho, cs, h, sc.bal.data(), alpha0, S(0), vp.eta2, alpha0, beta});
     if (balsara)
       throw InputError("compute_forces: the Balsara switch needs the fields divv, curlv (Fields::velocity_gradients)");
     if constexpr (F.alpha) {
       // beta_ij = beta alpha_ij/alpha_max when beta follows alpha (viscosity.hpp)
       const bool follows = vp.beta_follows_alpha;
-      return with_conductivity(
-          ViscosityTerm<D, S, AlphaFrom::per_particle, G>{m, rho, cs, h, p.alpha.data(), nullptr, alpha0,
-                                                          follows ? S(0) : beta, vp.eta2,
-                                                          follows && alpha0 > S(0) ? beta / alpha0 : S(0)});
+      return run(PerParticle{m, rho, cs, h, p.alpha.data(), alpha0, follows ? S(0) : beta, vp.eta2, S(1),
+                             follows && alpha0 > S(0) ? beta / alpha0 : S(0)});
     }
     throw InputError(
         message("compute_forces: viscosity switch ", name_of(sw), " needs the field alpha (Fields::alpha)"));

@@ -129,6 +129,27 @@ void for_spans_erased(const Finder& finder, const ParticleSet& set, S support, Q
 }
 }  // namespace detail
 
+/// A term switched on or off by a run-time choice: its pair and finish functions run only when
+/// `on`. One compiled pair loop then serves both choices, at the cost of a branch per pair that
+/// goes the same way for the whole pass, instead of one loop per combination of choices. (A term
+/// with a geometry function is not wrapped: the pass would read what it did not fill.)
+template <class T>
+struct Switchable {
+  T term;
+  bool on;
+  static constexpr bool non_central = detail::non_central_of<T>();
+
+  auto own(std::size_t i) const { return detail::own_of(term, i); }
+  template <class O, class G, class Out>
+  void pair(const O& o, const G& g, Out& out) const {
+    if (on) detail::pair_of(term, o, g, out);
+  }
+  template <class O, class Sum>
+  void finish(const O& o, std::size_t i, Sum& s) const {
+    if (on) detail::finish_of(term, o, i, s);
+  }
+};
+
 /// The pass: for every i in `active` (core/particle_set.hpp), a_i, du_i (when the store has u),
 /// vxsph_i (when stored) and vsig[i] are set to the sums of the terms over i's neighbours (all
 /// particles) and their finishes; the other particles' values are left as they were. `hinv` is

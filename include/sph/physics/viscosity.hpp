@@ -64,41 +64,36 @@ S signal_velocity(S ci, S cj, S w, S beta) {
 
 /// Where alpha_ij of a pair comes from.
 enum class AlphaFrom {
-  constant,      ///< alpha_ij = alpha (no switch)
-  per_particle,  ///< alpha_ij = (alpha_i + alpha_j)/2, alpha_i evolved by a switch
-  balsara,       ///< alpha_ij = alpha (f_i + f_j)/2, beta_ij = beta (f_i + f_j)/2, f = Balsara factor
+  constant,      ///< alpha_ij = alpha, beta_ij = beta (no switch)
+  per_particle,  ///< alpha_ij = s_alpha qbar_ij, beta_ij = beta + s_beta qbar_ij, qbar_ij = (q_i + q_j)/2,
+                 ///< from a per-particle q: alpha_i of a switch (s_alpha = 1; s_beta = beta/alpha_max
+                 ///< when beta follows alpha, the constant beta then 0), or the Balsara factor f_i
+                 ///< (s_alpha = alpha, s_beta = beta, the constant beta 0)
 };
 
 /// Monaghan (1992) viscosity of a pair, in the momentum and the energy equation.
-/// Reads m, rho, c, h of both particles, and alpha_i (per_particle) or f_i (balsara).
+/// Reads m, rho, c, h of both particles, and q_i (per_particle).
 template <int D, class S, AlphaFrom A, Gradients G = Gradients::standard>
 struct ViscosityTerm {
   static constexpr bool non_central = G == Gradients::iad;
   const S *m, *rho, *cs, *h;
-  const S* alpha = nullptr;  ///< alpha_i (per_particle)
-  const S* bal = nullptr;    ///< Balsara f_i (balsara)
+  const S* q = nullptr;  ///< q_i (per_particle): alpha_i, or the Balsara factor f_i
   S alpha0, beta, eta2;
-  S beta_per_alpha = 0;  ///< beta/alpha_max when beta follows alpha (then beta is unused), else 0
+  S alpha_per_q = 1;  ///< s_alpha (per_particle)
+  S beta_per_q = 0;   ///< s_beta (per_particle)
 
   struct Own {
-    S rho, c, h, alpha, bal;
+    S rho, c, h, q;
   };
-  Own own(std::size_t i) const {
-    return {rho[i], cs[i], h[i], A == AlphaFrom::per_particle ? alpha[i] : S(0),
-            A == AlphaFrom::balsara ? bal[i] : S(0)};
-  }
+  Own own(std::size_t i) const { return {rho[i], cs[i], h[i], A == AlphaFrom::per_particle ? q[i] : S(0)}; }
   void pair(const Own& i, const Pair<D, S>& g, PairSum<D, S>& out) const {
     const std::size_t j = g.j;
     const S mj = m[j], rhobar = S(0.5) * (i.rho + rho[j]), dWbar = S(0.5) * (g.dWi + g.dWj);
     S al = alpha0, b = beta;
     if constexpr (A == AlphaFrom::per_particle) {
-      al = S(0.5) * (i.alpha + alpha[j]);
-      b = beta + beta_per_alpha * al;  // one of the two is zero (ViscosityParams::beta_follows_alpha)
-    }
-    if constexpr (A == AlphaFrom::balsara) {
-      const S f = S(0.5) * (i.bal + bal[j]);
-      al *= f;
-      b *= f;
+      const S qbar = S(0.5) * (i.q + q[j]);
+      al = alpha_per_q * qbar;
+      b = beta + beta_per_q * qbar;
     }
     const S Pi =
         monaghan_viscosity(g.w * g.r, g.r2, S(0.5) * (i.h + h[j]), S(0.5) * (i.c + cs[j]), rhobar, al, b, eta2);
