@@ -75,34 +75,44 @@ class BruteForce {
 #pragma omp parallel
     {
       auto ctx = make();
-      std::vector<std::uint32_t> js;
-      std::array<std::vector<S>, D> rs;
-      std::vector<S> r2s;
+      SpanBuffers buf;
 #pragma omp for schedule(dynamic, 64)
       for (long long k = 0; k < n; ++k) {
         const Index i = set[static_cast<std::size_t>(k)];
-        js.clear();
-        r2s.clear();
-        for (auto& r : rs) r.clear();
-        auto g = [&](Index j, const Vec<D, S>& rij, S r2) {
-          js.push_back(static_cast<std::uint32_t>(j));
-          for (int d = 0; d < D; ++d) rs[d].push_back(rij[d]);
-          r2s.push_back(r2);
-        };
-        if (q == Query::gather) for_each_neighbour(i, support * h_[i], g);
-        else for_each_neighbour_symmetric(i, support, g);
-        NeighbourSpan<D, S> s;
-        s.i = i;
-        s.count = js.size();
-        s.j = js.data();
-        for (int d = 0; d < D; ++d) s.rij[d] = rs[d].data();
-        s.r2 = r2s.data();
-        f(ctx, std::as_const(s));
+        f(ctx, std::as_const(collect(i, support, q, buf)));
       }
     }
   }
 
  private:
+  struct SpanBuffers {
+    std::vector<std::uint32_t> js;
+    std::array<std::vector<S>, D> rs;
+    std::vector<S> r2s;
+    NeighbourSpan<D, S> span;
+  };
+  /// i's neighbours as a span (into `buf`). Not a template of the caller's callback, so the
+  /// all-pairs walk is compiled once per finder type, whatever the passes that read it.
+  const NeighbourSpan<D, S>& collect(Index i, S support, Query q, SpanBuffers& buf) const {
+    buf.js.clear();
+    buf.r2s.clear();
+    for (auto& r : buf.rs) r.clear();
+    auto g = [&buf](Index j, const Vec<D, S>& rij, S r2) {
+      buf.js.push_back(static_cast<std::uint32_t>(j));
+      for (int d = 0; d < D; ++d) buf.rs[d].push_back(rij[d]);
+      buf.r2s.push_back(r2);
+    };
+    if (q == Query::gather) for_each_neighbour(i, support * h_[i], g);
+    else for_each_neighbour_symmetric(i, support, g);
+    NeighbourSpan<D, S>& s = buf.span;
+    s.i = i;
+    s.count = buf.js.size();
+    s.j = buf.js.data();
+    for (int d = 0; d < D; ++d) s.rij[d] = buf.rs[d].data();
+    s.r2 = buf.r2s.data();
+    return s;
+  }
+
   // Every image of j within radius(j): along a periodic axis of length L, the images are
   // dx + k L for all integers k with |dx + k L| < radius.
   template <class R, class F>
