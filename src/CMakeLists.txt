@@ -16,12 +16,13 @@ foreach(part IN ITEMS 1d 2d 3d 3d_gravity)
 endforeach()
 add_library(sph_engine INTERFACE)
 target_link_libraries(sph_engine INTERFACE sph_engine_1d sph_engine_2d sph_engine_3d sph_engine_3d_gravity)
-# The snapshot I/O of the same stores (engine/program_io.hpp), one library per part as well.
+# The snapshot I/O of the same stores and the run loop of the same scenes (engine/program_io.hpp),
+# one library per part as well.
 if(SPH_WITH_IO)
   foreach(part IN ITEMS 1d 2d 3d 3d_gravity)
     add_library(sph_engine_io_${part} STATIC engine/program_io_${part}.cpp)
     target_include_directories(sph_engine_io_${part} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-    target_link_libraries(sph_engine_io_${part} PUBLIC sph::sph sph::io sph_simd PRIVATE sph_warnings)
+    target_link_libraries(sph_engine_io_${part} PUBLIC sph_engine_${part} sph::sph sph::io sph_simd PRIVATE sph_warnings)
     sph_use_pch(sph_engine_io_${part})
     target_link_libraries(sph_engine INTERFACE sph_engine_io_${part})
   endforeach()

@@ -26,7 +26,10 @@ target_compile_options(sph_catch_main PRIVATE ${SPH_TEST_OPT_FLAGS})
 add_library(sph_test_scenes STATIC compiled_scenes.cpp)
 target_link_libraries(sph_test_scenes PUBLIC sph::sph sph_simd PRIVATE sph_warnings)
 target_compile_options(sph_test_scenes PRIVATE ${SPH_TEST_OPT_FLAGS})
-set(SPH_TEST_UNITY_BATCH_SIZE 6 CACHE STRING "Test files per unity translation unit (0: all in one)")
+# Larger batches share more of the engine's instantiations between test files: a full build
+# compiles the tests in fewer CPU-seconds (bench/README.md, build time), while an edit to one test
+# file recompiles its whole batch. Set it to 6 or so when iterating on one test.
+set(SPH_TEST_UNITY_BATCH_SIZE 24 CACHE STRING "Test files per unity translation unit (0: all in one)")
 
 file(GLOB SPH_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 set(_executables)

@@ -10,6 +10,7 @@
 #include <system_error>
 
 #include "common/command_line.hpp"
+#include "sph/core/errors.hpp"
 #include "sph/reference/analytic/riemann.hpp"
 
 namespace sph::examples {
@@ -30,11 +31,11 @@ inline analytic::Primitive parse_state(const std::string& flag, const std::strin
 inline std::string prepare_output_dir(const std::filesystem::path& dir) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
-  if (ec) return "cannot create '" + dir.string() + "': " + ec.message();
+  if (ec) return message("cannot create '", dir.string(), "': ", ec.message());
   const auto probe = dir / ".write-probe";
   {
     std::ofstream f(probe);
-    if (!f) return "'" + dir.string() + "' is not writable";
+    if (!f) return message("'", dir.string(), "' is not writable");
   }
   std::filesystem::remove(probe, ec);
   return {};

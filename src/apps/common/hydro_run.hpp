@@ -279,11 +279,10 @@ void print_scene(const char* program, const HydroFlags& f, std::size_t n) {
 // ---- snapshots and restarts ------------------------------------------------------------------
 
 /// The flags that shape the physics (a restart must repeat them) as snapshot parameters
-/// "Flags:--name" -> value, plus the example's own (its set-up flags).
-template <class Scene>
-std::map<std::string, std::string> physics_flags(const HydroFlags& f) {
+/// "Flags:--name" -> value, plus the example's own (its set-up flags); `kernel` is the scene's.
+inline std::map<std::string, std::string> physics_flags(const HydroFlags& f, const char* kernel) {
   auto num = [](double v) { return message(v); };  // 17 significant digits
-  return {{"Flags:--kernel", Scene::Kernel::name},
+  return {{"Flags:--kernel", kernel},
           {"Flags:--eta", num(f.eta_value())},
           {"Flags:--viscosity", f.viscosity},
           {"Flags:--conductivity", num(f.conductivity)},
@@ -297,12 +296,12 @@ std::map<std::string, std::string> physics_flags(const HydroFlags& f) {
 }
 
 /// What a snapshot records besides the Simulation (which gives the kernel, gamma, eta, viscosity,
-/// box and time): the program's name and its parameters, with physics_flags<Scene>(f) merged in
+/// box and time): the program's name and its parameters, with physics_flags(f, kernel) merged in
 /// (a program's own entry of the same name wins).
 template <class Scene>
 io::SnapshotInfo snapshot_info(const std::string& program, const HydroFlags& f,
                                std::map<std::string, std::string> params) {
-  for (auto& [k, v] : physics_flags<Scene>(f)) params.emplace(k, v);
+  for (auto& [k, v] : physics_flags(f, Scene::Kernel::name)) params.emplace(k, v);
   // Only the start reads it (a restart takes alpha_i from the snapshot), so it is no Flags: entry.
   if (f.alpha_initial) params.emplace("Start:alpha_initial", message(*f.alpha_initial));
   return io::SnapshotInfo{.scene = program, .params = std::move(params)};
