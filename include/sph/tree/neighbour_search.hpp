@@ -105,6 +105,20 @@ struct GroupScratch {
   }
 };
 
+/// A reference to a callable f(span) of any type, called through a pointer: the grouped walk
+/// (visit_group) is compiled once per tree and query kind instead of once per pass. The call is
+/// made once per particle, not per pair.
+template <int D, class S>
+struct SpanRef {
+  void (*call)(void*, const NeighbourSpan<D, S>&);
+  void* f;
+  template <class F>
+  static SpanRef to(F& f) {
+    return {[](void* p, const NeighbourSpan<D, S>& s) { (*static_cast<F*>(p))(s); }, &f};
+  }
+  void operator()(const NeighbourSpan<D, S>& s) const { call(f, s); }
+};
+
 }  // namespace detail
 
 namespace neighbour_search {
@@ -220,9 +234,9 @@ void dispatch(const Tree& t, Query q, G&& g) {
 // their image shift; each particle of the group then culls and tests them
 // (tree/candidate_filter.hpp), and f(span) receives its hits in candidate order. Only the
 // group's members of `set` are visited (the caller skips a group without any).
-template <bool Sym, bool Periodic, class Tree, class S, class F>
+template <bool Sym, bool Periodic, class Tree, class S>
 void visit_group(const Tree& t, std::uint32_t g, S support, const ParticleSet& set,
-                 detail::GroupScratch<Tree::dim, S>& sc, F&& f) {
+                 detail::GroupScratch<Tree::dim, S>& sc, detail::SpanRef<Tree::dim, S> f) {
   constexpr int D = Tree::dim;
   constexpr std::uint32_t cs = detail::chunk_size;
   const TreeNode<D>& grp = t.nodes()[g];
@@ -296,12 +310,13 @@ void grouped_walk(const Tree& t, const char* name, typename Tree::Scalar support
       detail::GroupScratch<Tree::dim, S> sc;
       auto ctx = make();
       auto each = [&](const NeighbourSpan<Tree::dim, S>& s) { fn(ctx, s); };
+      const auto each_ref = detail::SpanRef<Tree::dim, S>::to(each);
 #pragma omp for schedule(dynamic, 2)
       for (long long g = 0; g < nl; ++g) {
         const std::uint32_t gi = groups[static_cast<std::size_t>(g)];
         const TreeNode<Tree::dim>& grp = t.nodes()[gi];
         if (set.any_in(grp.first, grp.first + grp.count))
-          visit_group<decltype(sym)::value, decltype(periodic)::value>(t, gi, support, set, sc, each);
+          visit_group<decltype(sym)::value, decltype(periodic)::value>(t, gi, support, set, sc, each_ref);
       }
     }
   });
@@ -368,17 +383,18 @@ NeighbourLists<Tree::dim, typename Tree::Scalar> neighbour_lists(const Tree& t, 
       for (long long c = 0; c < static_cast<long long>(nch); ++c) {
         Part& part = parts[static_cast<std::size_t>(c)];
         const std::size_t l1 = std::min(nl, (static_cast<std::size_t>(c) + 1) * per_item);
+        auto keep = [&](const NeighbourSpan<D, S>& s) {
+          for (std::size_t k = 0; k < s.count; ++k) {
+            part.j.push_back(s.j[k]);
+            part.r2.push_back(s.r2[k]);
+            if (rij_too)
+              for (int d = 0; d < D; ++d) part.rij.push_back(s.rij[d][k]);
+          }
+          offsets[s.i + 1] += s.count;
+        };
         for (std::size_t l = static_cast<std::size_t>(c) * per_item; l < l1; ++l)
           visit_group<decltype(sym)::value, decltype(periodic)::value>(t, groups[l], support, ParticleSet{}, sc,
-                                                                       [&](const NeighbourSpan<D, S>& s) {
-            for (std::size_t k = 0; k < s.count; ++k) {
-              part.j.push_back(s.j[k]);
-              part.r2.push_back(s.r2[k]);
-              if (rij_too)
-                for (int d = 0; d < D; ++d) part.rij.push_back(s.rij[d][k]);
-            }
-            offsets[s.i + 1] += s.count;
-          });
+                                                                       detail::SpanRef<D, S>::to(keep));
       }
     }
   });
