@@ -34,13 +34,13 @@ class BruteForce {
 
   template <class F>
   void for_each_neighbour(Index i, S radius, F&& f) const {
-    visit(
-        i, [&](Index, S) { return radius; }, f);
+    SpanBuffers buf;
+    each_of(collect(i, radius, false, buf), f);
   }
   template <class F>
   void for_each_neighbour_symmetric(Index i, S support, F&& f) const {
-    visit(
-        i, [&](Index j, S) { return support * std::max(h_[i], h_[j]); }, f);
+    SpanBuffers buf;
+    each_of(collect(i, support, true, buf), f);
   }
   template <class F>
   void for_all(S support, Query q, F&& f) const {
@@ -79,7 +79,8 @@ class BruteForce {
 #pragma omp for schedule(dynamic, 64)
       for (long long k = 0; k < n; ++k) {
         const Index i = set[static_cast<std::size_t>(k)];
-        f(ctx, std::as_const(collect(i, support, q, buf)));
+        const bool sym = q == Query::symmetric;
+        f(ctx, std::as_const(collect(i, sym ? support : support * h_[i], sym, buf)));
       }
     }
   }
@@ -91,19 +92,24 @@ class BruteForce {
     std::vector<S> r2s;
     NeighbourSpan<D, S> span;
   };
-  /// i's neighbours as a span (into `buf`). Not a template of the caller's callback, so the
-  /// all-pairs walk is compiled once per finder type, whatever the passes that read it.
-  const NeighbourSpan<D, S>& collect(Index i, S support, Query q, SpanBuffers& buf) const {
+  /// i's neighbours as a span (into `buf`): within `r`, or with `symmetric` within
+  /// r * max(h_i, h_j). Not a template of the caller's callback, so the all-pairs walk is
+  /// compiled once per finder type, whatever the passes that read it.
+  const NeighbourSpan<D, S>& collect(Index i, S r, bool symmetric, SpanBuffers& buf) const {
     buf.js.clear();
     buf.r2s.clear();
-    for (auto& r : buf.rs) r.clear();
-    auto g = [&buf](Index j, const Vec<D, S>& rij, S r2) {
+    for (auto& rs : buf.rs) rs.clear();
+    auto keep = [&buf](Index j, const Vec<D, S>& rij, S r2) {
       buf.js.push_back(static_cast<std::uint32_t>(j));
       for (int d = 0; d < D; ++d) buf.rs[d].push_back(rij[d]);
       buf.r2s.push_back(r2);
     };
-    if (q == Query::gather) for_each_neighbour(i, support * h_[i], g);
-    else for_each_neighbour_symmetric(i, support, g);
+    if (symmetric)
+      visit(
+          i, [&](Index j) { return r * std::max(h_[i], h_[j]); }, keep);
+    else
+      visit(
+          i, [r](Index) { return r; }, keep);
     NeighbourSpan<D, S>& s = buf.span;
     s.i = i;
     s.count = buf.js.size();
@@ -112,6 +118,10 @@ class BruteForce {
     s.r2 = buf.r2s.data();
     return s;
   }
+  template <class F>
+  static void each_of(const NeighbourSpan<D, S>& s, F& f) {
+    for (std::size_t k = 0; k < s.count; ++k) f(Index(s.j[k]), s.r_ij(k), s.r2[k]);
+  }
 
   // Every image of j within radius(j): along a periodic axis of length L, the images are
   // dx + k L for all integers k with |dx + k L| < radius.
@@ -119,7 +129,7 @@ class BruteForce {
   void visit(Index i, R&& radius_of, F& f) const {
     const Vec<D, S> L = box_.length();
     for (Index j = 0; j < size(); ++j) {
-      const S rad = radius_of(j, S(0));
+      const S rad = radius_of(j);
       const S rad2 = rad * rad;
       Vec<D, S> base = x_.col(i) - x_.col(j);
       std::array<int, D> kmin{}, kmax{};
