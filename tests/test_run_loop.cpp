@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cstdint>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -143,6 +144,41 @@ TEST_CASE("the run loop takes the steps of advance_to between output times, bit 
   direct.advance_to(t_end);
   check_same_run(plain.state(), direct.state());
   CHECK(sph::test::differing_fields(plain.particles(), direct.particles()).empty());
+}
+
+TEST_CASE("on_step sees the output of its step written, so a run stopped there loses no output", "[run]") {
+  // sph run stops on SIGINT from on_step (after writing a restart snapshot, by throwing): when that
+  // happened on the step landing on an output time, the output must already be written, or the
+  // restart (which continues after the outputs that exist) would never write it.
+  const std::vector<double> times{0.0, 0.01, 0.02, 0.03};
+  auto sim = tube_simulation();
+  sph::run::RunOptions<Tube> opt;
+  opt.t_end = 0.03;
+  opt.outputs = OutputSchedule::at_times(times);
+  std::vector<double> written_at;
+  opt.write = [&](const sph::Simulation<Tube>& s, std::int64_t k) {
+    written_at.push_back(s.state().time);
+    return "output " + std::to_string(k);
+  };
+  std::size_t checked = 0;
+  opt.on_step = [&](const sph::Simulation<Tube>& s) {
+    std::size_t due = 0;  // outputs at or before this state's time
+    for (double t : times) due += t <= s.state().time;
+    CHECK(written_at.size() == due);
+    ++checked;
+  };
+  const auto result = sph::run::run(sim, opt);
+  CHECK(checked == std::size_t(result.steps));
+  CHECK(written_at == times);
+
+  // A run stopped on the step that lands on the last output, restarted from that state.
+  auto stopped = tube_simulation();
+  opt.on_step = [&](const sph::Simulation<Tube>& s) {
+    if (s.state().time == times.back()) throw std::runtime_error("stop");
+  };
+  written_at.clear();
+  CHECK_THROWS_AS(sph::run::run(stopped, opt), std::runtime_error);
+  CHECK(written_at == times);  // the output of the stopping step is there
 }
 
 TEST_CASE("every k steps: outputs after steps 0, k, 2k, ... and the run still ends on t_end", "[run]") {

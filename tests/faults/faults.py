@@ -171,7 +171,14 @@ def case_signals(s, runs, rng):
         if temps:
             fail(f"run {i}: temporary files left after an orderly stop: {temps}")
         s.check(s.run_args(s.params, out + "_continued", "--restart", restart))
-        diff = same_snapshot(os.path.join(s.out(out + "_continued"), "sod_0005.hdf5"), s.final)
+        last = os.path.join(s.out(out + "_continued"), "sod_0005.hdf5")
+        if not os.path.exists(last):
+            # Stopped on the last step: the run wrote its final snapshot before it stopped, and
+            # the restart, already at t_end, had nothing left to write.
+            last = os.path.join(s.out(out), "sod_0005.hdf5")
+            if not os.path.exists(last):
+                fail(f"run {i} ({sig.name}): neither the run nor its restart wrote sod_0005.hdf5")
+        diff = same_snapshot(last, s.final)
         if diff:
             fail(f"run {i} ({sig.name}): the restart does not continue bit for bit: {diff}")
     print(f"ok: {runs} runs ({interrupted} interrupted and continued bit for bit, {finished} finished first)")

@@ -42,7 +42,8 @@ struct RunOptions {
   /// Required when `outputs` is not empty. snapshot_writer (snapshot_files.hpp) writes
   /// DIR/snapshot_kkkk.hdf5 with the metadata and the restart state.
   std::function<std::string(const Simulation<Scene>&, std::int64_t index)> write{};
-  /// Called after every step (progress report, diagnostics); may be empty.
+  /// Called after every step and the output it wrote, if any (progress report, diagnostics, an
+  /// interrupt); may be empty.
   std::function<void(const Simulation<Scene>&)> on_step{};
 };
 
@@ -54,7 +55,10 @@ struct RunResult {
 
 /// Advance `sim` to opt.t_end, writing every output of opt.outputs that falls in
 /// [now, t_end] (the current state too when it is one and the run has not taken a step yet;
-/// see OutputSchedule::first_pending), calling opt.on_step after each step.
+/// see OutputSchedule::first_pending), calling opt.on_step after each step and after the output
+/// that step landed on. An on_step that ends the run by throwing (an interrupt that writes a
+/// restart snapshot first) therefore finds every output up to the current state written: a
+/// restart from that state continues with the next one.
 /// InputError when t_end is not finite or lies before the run's time, or when there are
 /// outputs and no writer.
 template <class Scene>
@@ -77,8 +81,8 @@ RunResult run(Simulation<Scene>& sim, const RunOptions<Scene>& opt) {
     const double next = opt.outputs.time(k);  // +inf: no time to land on before t_end
     sim.step_towards(next < opt.t_end ? next : opt.t_end);
     ++result.steps;
-    if (opt.on_step) opt.on_step(sim);
     write_if_due();
+    if (opt.on_step) opt.on_step(sim);
   }
   result.next_output = k;
   return result;
