@@ -79,13 +79,6 @@ class Simulation {
   /// Restart with gas and collisionless particles as saved (in the order saved).
   Simulation(P gas, Collisionless<S> stars, Parameters<Scene> prm, Box<D, S> box, const RunState& state,
              const Reduction& reduction = single_process()) requires(Scene::fields.gravity);
-  // Copies and moves copy or move every member. They are defaulted out of the class (below), so
-  // that they are compiled with the scene in the engine library, not in every program.
-  Simulation(const Simulation&);
-  Simulation(Simulation&&) noexcept;
-  Simulation& operator=(const Simulation&);
-  Simulation& operator=(Simulation&&) noexcept;
-  ~Simulation();
   const Collisionless<S>& collisionless() const requires(F.gravity) { return gravity_.stars; }
   Collisionless<S>& collisionless() requires(F.gravity) { return gravity_.stars; }
   /// Conserved totals (integrate/diagnostics.hpp) of the gas and, with gravity, of the
@@ -275,17 +268,6 @@ class Simulation {
 
 // ---- the members that do the work, out of the class: compiled once per scene in the engine
 // library (explicit instantiation), not in every program that includes this header --------
-
-template <class Scene>
-Simulation<Scene>::Simulation(const Simulation&) = default;
-template <class Scene>
-Simulation<Scene>::Simulation(Simulation&&) noexcept = default;
-template <class Scene>
-Simulation<Scene>& Simulation<Scene>::operator=(const Simulation&) = default;
-template <class Scene>
-Simulation<Scene>& Simulation<Scene>::operator=(Simulation&&) noexcept = default;
-template <class Scene>
-Simulation<Scene>::~Simulation() = default;
 
 template <class Scene>
 Simulation<Scene>::Simulation(P particles, Parameters<Scene> prm, Box<D, S> box, const Reduction& reduction)

@@ -65,10 +65,10 @@ S signal_velocity(S ci, S cj, S w, S beta) {
 /// Where alpha_ij of a pair comes from.
 enum class AlphaFrom {
   constant,      ///< alpha_ij = alpha, beta_ij = beta (no switch)
-  per_particle,  ///< alpha_ij = s_alpha qbar_ij, beta_ij = beta + s_beta qbar_ij, qbar_ij = (q_i + q_j)/2,
-                 ///< from a per-particle q: alpha_i of a switch (s_alpha = 1; s_beta = beta/alpha_max
-                 ///< when beta follows alpha, the constant beta then 0), or the Balsara factor f_i
-                 ///< (s_alpha = alpha, s_beta = beta, the constant beta 0)
+  per_particle,  ///< alpha_ij = s_alpha qbar, beta_ij = beta + s_beta qbar, qbar = (q_i + q_j)/2
+                 ///< with a per-particle q: alpha_i of a switch (s_alpha = 1; when beta follows
+                 ///< alpha s_beta = beta/alpha_max and the constant beta is 0, else s_beta = 0),
+                 ///< or the Balsara factor f_i (s_alpha = alpha, s_beta = beta, constant beta 0)
 };
 
 /// Monaghan (1992) viscosity of a pair, in the momentum and the energy equation.
