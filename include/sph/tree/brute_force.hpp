@@ -34,13 +34,13 @@ class BruteForce {
 
   template <class F>
   void for_each_neighbour(Index i, S radius, F&& f) const {
-    SpanBuffers buf;
-    each_of(collect(i, radius, false, buf), f);
+    visit(
+        i, [radius](Index) { return radius; }, f);
   }
   template <class F>
   void for_each_neighbour_symmetric(Index i, S support, F&& f) const {
-    SpanBuffers buf;
-    each_of(collect(i, support, true, buf), f);
+    visit(
+        i, [&](Index j) { return support * std::max(h_[i], h_[j]); }, f);
   }
   template <class F>
   void for_all(S support, Query q, F&& f) const {
@@ -93,8 +93,8 @@ class BruteForce {
     NeighbourSpan<D, S> span;
   };
   /// i's neighbours as a span (into `buf`): within `r`, or with `symmetric` within
-  /// r * max(h_i, h_j). Not a template of the caller's callback, so the all-pairs walk is
-  /// compiled once per finder type, whatever the passes that read it.
+  /// r * max(h_i, h_j). Not a template of the caller's callback, so the all-pairs walk of the
+  /// span passes is compiled once per finder type, whatever the passes that read it.
   const NeighbourSpan<D, S>& collect(Index i, S r, bool symmetric, SpanBuffers& buf) const {
     buf.js.clear();
     buf.r2s.clear();
@@ -104,12 +104,8 @@ class BruteForce {
       for (int d = 0; d < D; ++d) buf.rs[d].push_back(rij[d]);
       buf.r2s.push_back(r2);
     };
-    if (symmetric)
-      visit(
-          i, [&](Index j) { return r * std::max(h_[i], h_[j]); }, keep);
-    else
-      visit(
-          i, [r](Index) { return r; }, keep);
+    if (symmetric) for_each_neighbour_symmetric(i, r, keep);
+    else for_each_neighbour(i, r, keep);
     NeighbourSpan<D, S>& s = buf.span;
     s.i = i;
     s.count = buf.js.size();
@@ -117,10 +113,6 @@ class BruteForce {
     for (int d = 0; d < D; ++d) s.rij[d] = buf.rs[d].data();
     s.r2 = buf.r2s.data();
     return s;
-  }
-  template <class F>
-  static void each_of(const NeighbourSpan<D, S>& s, F& f) {
-    for (std::size_t k = 0; k < s.count; ++k) f(Index(s.j[k]), s.r_ij(k), s.r2[k]);
   }
 
   // Every image of j within radius(j): along a periodic axis of length L, the images are
