@@ -19,7 +19,7 @@ include(Catch)
 set(SPH_TEST_OPT_FLAGS "$<$<CONFIG:Release,RelWithDebInfo,MinSizeRel>:-O1>" CACHE STRING
     "Optimisation flags appended for the test executables (empty: the build type's)")
 
-# Catch2's runner does no physics: -O0 compiles it in four fifths of the time of -O1.
+# Catch2's runner does no physics: it is compiled without optimisation, which is faster to build.
 add_library(sph_catch_main STATIC catch_main.cpp)
 target_link_libraries(sph_catch_main PUBLIC Catch2::Catch2)
 target_compile_options(sph_catch_main PRIVATE $<$<CONFIG:Release,RelWithDebInfo,MinSizeRel>:-O0>)

@@ -2,9 +2,10 @@
 // Snapshot writing and reading (sph/io) of the programs' particle stores (program_scenes.hpp),
 // and the run loop, the snapshot of a Simulation and the restart from one for each program scene,
 // compiled once in the engine library (program_io_*.cpp, libraries sph_engine_io_*) instead of
-// in every program that writes or restarts: the HDF5 code of one store is as costly to compile as
-// a program's own code, and the run loop of the eight scenes of a program about as much again. A program that includes
-// this header links the libraries of the dimensions it runs (src/apps/CMakeLists.txt: its needs line).
+// in every program that writes or restarts: the HDF5 code of one store, and the run loop of a
+// program's scenes, each cost about as much to compile as the program's own code. A program that
+// includes this header links the libraries of the dimensions it runs (src/apps/CMakeLists.txt:
+// its needs line).
 #include <filesystem>
 #include <vector>
 
