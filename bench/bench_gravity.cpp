@@ -27,9 +27,10 @@
 // walk_us_per_particle, err_p50, err_p99, err_max, bytes_per_particle, interactions_per_particle
 // (cells_per_particle + particles_per_particle: multipole and pair interactions), criterion,
 // alpha (relative only), local_ratio, group_size, outer_size (gravity/opening.hpp's parameters
-// of the two-level walk, single: --single sums cells and far particles in float; --local-ratio 0 evaluates every
-// accepted node at every target) and local_per_particle (nodes and particles gathered into local expansions, once per
-// expansion). Run it alone on the machine: the timings mean nothing on shared cores.
+// of the walk, single: --single sums cells and far particles in float; --local-ratio 0
+// evaluates every accepted node at every target) and local_per_particle (nodes and particles
+// gathered into local expansions, once per expansion). Run it alone on the machine: the
+// timings mean nothing on shared cores.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -107,7 +108,9 @@ int main(int argc, char** argv) {
       .range(0.0, 0.99);
   cl.flag("--single", single, "cells and far particles summed in single precision");
   cl.add("--group-size", group_size, "largest query group of the walk").range(1, 1 << 20);
-  cl.add("--outer-size", outer_size, "largest outer node (its local expansion serves its groups)").range(1, 1 << 30);
+  cl.add("--outer-size", outer_size,
+         "largest outer node (one task of the walk, which goes down its boxes to the groups)")
+      .range(1, 1 << 30);
   cl.add("--write-particles", write_prefix, "write particles, sample and exact forces to PREFIX_<dist>_<n>.bin");
   if (auto exit_code = cl.parse(argc, argv)) return *exit_code;
   std::printf("%s\n", bench::build_line().c_str());

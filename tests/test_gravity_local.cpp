@@ -6,11 +6,14 @@
 //   (gravity/multipoles.hpp) as |y|/|R| falls;
 // - the tree force of a Plummer sphere of 10^5 particles against direct summation with the same
 //   softened law on a sample of 1000 particles (issue 15's bound: p99 <= 2e-3, max <= 2e-2 at
-//   theta = 0.5 with quadrupoles).
+//   theta = 0.5 with quadrupoles), with the default walk and with one walk down every box of the
+//   tree;
+// - moving an expansion to a new centre (L2L) keeps its field.
 // ctest-labels: unit gravity
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -128,27 +131,65 @@ TEST_CASE("local expansion of a node with a quadrupole approaches its multipole 
   CHECK(e5b.phi < 1e-4);
 }
 
-TEST_CASE("tree gravity of a 1e5-particle Plummer sphere matches direct summation on a sample", "[gravity][tree]") {
-  const std::size_t n = 100000;
-  const double eps = 0.01;
-  const auto src = sph::test::equally_softened<Kernel>(sph::ics::plummer_sphere(n, 21), eps);
-  sph::GravityParams<double> prm;
-  prm.theta = 0.5;
-  prm.quadrupole = true;
-  sph::TreeGravity<Kernel> tg(prm);
-  tg.build(src);
-  const auto field = tg.compute();
-  // direct summation with the same softened law at 1000 random particles, over all n
-  std::mt19937_64 rng(4);
-  std::vector<std::size_t> idx(n);
-  for (std::size_t i = 0; i < n; ++i) idx[i] = i;
-  std::shuffle(idx.begin(), idx.end(), rng);
-  idx.resize(1000);
-  std::vector<double> err(idx.size());
+TEST_CASE("moving a local expansion to a new centre leaves its field unchanged", "[gravity][local]") {
+  // L2L re-expands the same polynomial about the new centre: both give the same field at any
+  // point, to rounding, and two moves equal one.
+  constexpr int P = 5;
+  sph::LocalExpansion<P, double> A, B, C, AC;
+  A.z = {0.1, -0.2, 0.3};
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::vector<double> m(20), x(20), y(20), z(20), qs[6];
+  const double* q[6];
+  for (int k = 0; k < 6; ++k) {
+    qs[k].resize(20);
+    q[k] = qs[k].data();
+  }
+  for (std::size_t j = 0; j < 20; ++j) {  // nodes 4 to 6 away from A.z
+    const double r = 4 + u(rng);
+    double d[3] = {u(rng), u(rng), u(rng)};
+    const double dn = std::hypot(d[0], d[1], d[2]);
+    x[j] = r * d[0] / dn;
+    y[j] = r * d[1] / dn;
+    z[j] = r * d[2] / dn;
+    m[j] = 0.5 + 0.5 * u(rng);
+    for (int k = 0; k < 6; ++k) qs[k][j] = 0.05 * u(rng);
+  }
+  sph::add_nodes_to_local<P, true>(A, 20, m.data(), x.data(), y.data(), z.data(), q);
+  B.z = {0.4, -0.1, 0.1};
+  C.z = {0.3, 0.15, 0.2};
+  AC.z = C.z;
+  sph::shift_local(A, B);
+  sph::shift_local(B, C);
+  sph::shift_local(A, AC);
+  double worst = 0;
+  for (int t = 0; t < 50; ++t) {
+    const double px = C.z[0] + 0.3 * u(rng), py = C.z[1] + 0.3 * u(rng), pz = C.z[2] + 0.3 * u(rng);
+    double a0[3] = {0, 0, 0}, p0 = 0, a1[3] = {0, 0, 0}, p1 = 0, a2[3] = {0, 0, 0}, p2 = 0;
+    sph::local_field(A, px, py, pz, a0, p0);
+    sph::local_field(C, px, py, pz, a1, p1);
+    sph::local_field(AC, px, py, pz, a2, p2);
+    const double an = std::hypot(a0[0], a0[1], a0[2]);
+    worst = std::max({worst, std::hypot(a1[0] - a0[0], a1[1] - a0[1], a1[2] - a0[2]) / an,
+                      std::hypot(a2[0] - a0[0], a2[1] - a0[1], a2[2] - a0[2]) / an, std::abs(p1 - p0) / std::abs(p0),
+                      std::abs(p2 - p0) / std::abs(p0)});
+  }
+  INFO("largest relative difference of force or potential after the moves: " << worst);
+  CHECK(worst < 1e-12);
+}
+
+namespace {
+
+/// Accelerations at the sample `idx` by direct summation over all sources with the same
+/// softened law.
+std::vector<std::array<double, 3>> direct_accelerations(const sph::GravitySources<double>& src,
+                                                        const std::vector<std::size_t>& idx) {
+  const std::size_t n = src.size();
+  std::vector<std::array<double, 3>> acc(idx.size());
 #pragma omp parallel for schedule(dynamic, 8)
   for (long long kk = 0; kk < static_cast<long long>(idx.size()); ++kk) {
     const std::size_t i = idx[static_cast<std::size_t>(kk)];
-    double a[3] = {0, 0, 0};
+    std::array<double, 3> a = {0, 0, 0};
     const double hii = 1 / src.h[i];
     for (std::size_t j = 0; j < n; ++j) {
       if (j == i) continue;
@@ -161,18 +202,59 @@ TEST_CASE("tree gravity of a 1e5-particle Plummer sphere matches direct summatio
       double pi, fi, pj, fj;
       Law::pair(r2, rr, hii, pi, fi);
       Law::pair(r2, rr, 1 / src.h[j], pj, fj);
-      for (int d = 0; d < 3; ++d) a[d] -= 0.5 * src.m[j] * (fi + fj) * r[d];
+      for (int d = 0; d < 3; ++d) a[std::size_t(d)] -= 0.5 * src.m[j] * (fi + fj) * r[d];
     }
-    const auto c = Eigen::Index(i);
-    err[static_cast<std::size_t>(kk)] =
+    acc[static_cast<std::size_t>(kk)] = a;
+  }
+  return acc;
+}
+
+/// The relative force errors of `field` at the sample, sorted.
+std::vector<double> force_errors(const sph::GravityField<double>& field, const std::vector<std::size_t>& idx,
+                                 const std::vector<std::array<double, 3>>& exact) {
+  std::vector<double> err(idx.size());
+  for (std::size_t k = 0; k < idx.size(); ++k) {
+    const auto c = Eigen::Index(idx[k]);
+    const auto& a = exact[k];
+    err[k] =
         std::hypot(field.a(0, c) - a[0], field.a(1, c) - a[1], field.a(2, c) - a[2]) / std::hypot(a[0], a[1], a[2]);
   }
   std::sort(err.begin(), err.end());
-  const double p50 = err[500], p99 = err[990], emax = err.back();
-  INFO("N = 1e5 Plummer, theta = 0.5, quadrupoles, local expansions (ratio "
-       << prm.local_ratio << "): relative force error p50 = " << p50 << ", p99 = " << p99 << ", max = " << emax);
-  CHECK(p99 <= 2e-3);
-  CHECK(emax <= 2e-2);
+  return err;
+}
+
+}  // namespace
+
+TEST_CASE("tree gravity of a 1e5-particle Plummer sphere matches direct summation on a sample", "[gravity][tree]") {
+  const std::size_t n = 100000;
+  const double eps = 0.01;
+  const auto src = sph::test::equally_softened<Kernel>(sph::ics::plummer_sphere(n, 21), eps);
+  std::mt19937_64 rng(4);
+  std::vector<std::size_t> idx(n);
+  for (std::size_t i = 0; i < n; ++i) idx[i] = i;
+  std::shuffle(idx.begin(), idx.end(), rng);
+  idx.resize(1000);
+  const auto exact = direct_accelerations(src, idx);
+  // the default walk, and one task for the whole tree (the walk goes down every box from the
+  // root, each moving its expansion to its children) with smaller groups
+  for (const std::size_t outer : {std::size_t(1024), n}) {
+    sph::GravityParams<double> prm;
+    prm.theta = 0.5;
+    prm.quadrupole = true;
+    if (outer == n) {
+      prm.local_group_size = n;
+      prm.group_size = 64;
+    }
+    sph::TreeGravity<Kernel> tg(prm);
+    tg.build(src);
+    const auto err = force_errors(tg.compute(), idx, exact);
+    const double p50 = err[500], p99 = err[990], emax = err.back();
+    INFO("N = 1e5 Plummer, theta = 0.5, quadrupoles, local expansions (ratio "
+         << prm.local_ratio << "), outer nodes of " << prm.local_group_size << ", groups of " << prm.group_size
+         << ": relative force error p50 = " << p50 << ", p99 = " << p99 << ", max = " << emax);
+    CHECK(p99 <= 2e-3);
+    CHECK(emax <= 2e-2);
+  }
 }
 
 }  // namespace test_gravity_local

@@ -23,6 +23,12 @@
 // force (|y|/|R|)^P, relative to the node's contribution; the walk (gravity/tree_gravity.hpp)
 // sends a node here only when max |y| over the group <= rho |R|.
 //
+// An expansion moves to a new centre z' = z + d inside its region of convergence without loss
+// (L2L): with y = d + y' every y^j is a polynomial in y' (binomial theorem per axis), so
+//   F'_k = sum_{j >= k, |j| <= P} F_j C(j, k) d^(j - k),   C(j, k) = prod_a binom(j_a, k_a),
+// which is the same truncated series about the new centre (Dehnen 2002, section 2.4). The walk
+// shifts a box's expansion into each of its children and adds their own far field there.
+//
 // The coefficients are stored in the order of total degree n = |k|, then kx falling, then ky
 // falling: index(k) = n(n+1)(n+2)/6 + a(a+1)/2 + (a - ky), a = n - kx.
 #include <algorithm>
@@ -78,6 +84,40 @@ struct TaylorTerms {
     return t;
   }
   static constexpr std::array<Term, size> terms = table();
+};
+
+/// The pairs (k, j) of the L2L shift with j >= k and |j| <= P: F'_k += c F_j d^(j - k).
+template <int P>
+struct ShiftTerms {
+  struct Term {
+    int k, j, m;  ///< indices of k, j and j - k
+    double c;     ///< C(j, k)
+  };
+  static constexpr int count() {
+    int c = 0;
+    for (const auto& a : TaylorTerms<P>::terms)
+      for (const auto& b : TaylorTerms<P>::terms) c += b.k[0] >= a.k[0] && b.k[1] >= a.k[1] && b.k[2] >= a.k[2];
+    return c;
+  }
+  static constexpr double binomial(int n, int k) {
+    double r = 1;
+    for (int i = 1; i <= k; ++i) r = r * double(n - k + i) / double(i);
+    return r;
+  }
+  static constexpr std::array<Term, count()> table() {
+    std::array<Term, count()> t{};
+    std::size_t c = 0;
+    for (int ka = 0; ka < TaylorTerms<P>::size; ++ka)
+      for (int jb = 0; jb < TaylorTerms<P>::size; ++jb) {
+        const auto& a = TaylorTerms<P>::terms[static_cast<std::size_t>(ka)];
+        const auto& b = TaylorTerms<P>::terms[static_cast<std::size_t>(jb)];
+        if (b.k[0] < a.k[0] || b.k[1] < a.k[1] || b.k[2] < a.k[2]) continue;
+        t[c++] = {ka, jb, TaylorTerms<P>::index(b.k[0] - a.k[0], b.k[1] - a.k[1], b.k[2] - a.k[2]),
+                  binomial(b.k[0], a.k[0]) * binomial(b.k[1], a.k[1]) * binomial(b.k[2], a.k[2])};
+      }
+    return t;
+  }
+  static constexpr std::array<Term, count()> terms = table();
 };
 
 /// The local expansion of one group: F_k (TaylorTerms<P> order) about the centre z.
@@ -222,6 +262,23 @@ inline void add_nodes_to_local(LocalExpansion<P, S>& L, std::size_t n, const S* 
       L.F[static_cast<std::size_t>(t)] += s;
     }
   }
+}
+
+/// `to` = `from` moved to the centre to.z (the header's L2L; to.z must be set).
+template <int P, class S>
+inline void shift_local(const LocalExpansion<P, S>& from, LocalExpansion<P, S>& to) {
+  constexpr int NT = TaylorTerms<P>::size;
+  const S d[3] = {to.z[0] - from.z[0], to.z[1] - from.z[1], to.z[2] - from.z[2]};
+  S pw[NT];  // d^m, each from d^(m - e_i) of its first axis with m_i > 0
+  pw[0] = S(1);
+  for (std::size_t t = 1; t < std::size_t(NT); ++t) {
+    const auto& e = TaylorTerms<P>::terms[t];
+    const int a = e.minus1[0] >= 0 ? 0 : e.minus1[1] >= 0 ? 1 : 2;
+    pw[t] = pw[e.minus1[a]] * d[a];
+  }
+  to.F.fill(S(0));
+  for (const auto& q : ShiftTerms<P>::terms)
+    to.F[static_cast<std::size_t>(q.k)] += S(q.c) * from.F[static_cast<std::size_t>(q.j)] * pw[q.m];
 }
 
 /// The expansion's potential and acceleration (per unit G) at x = (xi, yi, zi), added to a, phi.

@@ -37,12 +37,12 @@ struct GravityParams {
   S alpha = S(0.0025);     ///< relative criterion's tolerance
   bool quadrupole = true;  ///< false: monopoles only
   /// Local expansion (gravity/local_expansion.hpp): an accepted node (or far particle) at
-  /// distance |R| from the group centre goes into the group's expansion when every member lies
-  /// within local_ratio |R| of the centre; 0: every node is evaluated at every target.
+  /// distance |R| from a box's centre goes into the box's expansion when every particle of the
+  /// box lies within local_ratio |R| of the centre; 0: every node is evaluated at every target.
   S local_ratio = S(0.2);
   /// Largest outer node of the walk: each node of at most this many particles (holding whole
-  /// query groups) is walked first, its far field gathered into one local expansion for all
-  /// its groups, whose walks start from what it left open.
+  /// query groups) is one task, walked from the root and then box by box down to its groups
+  /// (gravity/tree_gravity.hpp).
   std::size_t local_group_size = 1024;
   /// Sum the cells and far particles of the walk in single precision (gravity/interaction_lists.hpp):
   /// the force errors stay as they are, each potential is rounded to about 1e-7.

@@ -5,22 +5,26 @@
 //   a_i   = -sum_{j != i} m_j (d phi_ij/dr) r_ij / r,   phi_i = sum_{j != i} m_j phi_ij,
 //   phi_ij = (phi(r, h_i) + phi(r, h_j)) / 2                     (gravity/softening.hpp),
 // where a node accepted by the opening criterion (gravity/opening.hpp) stands for its particles
-// through its monopole and quadrupole (gravity/multipoles.hpp). The walk is made in two levels:
-//   outer  once per outer node (the largest nodes of at most local_group_size particles), the
-//          acceptance decided for its whole box: an accepted node whose centre of mass lies
-//          beyond max_i |x_i - z| / local_ratio (0.2) of the box centre z goes into the outer node's
-//          local expansion (gravity/local_expansion.hpp); the other accepted nodes and the
-//          opened leaves are left to its groups;
-//   group  once per query group inside it (the octree's groups: the largest nodes of at most
-//          group_size particles), over what the outer walk left, the acceptance decided for the
-//          group box: accepted nodes far enough (as above, about the group's centre) go into the
-//          group's local expansion, the others into its cell list; opened leaves give particles
+// through its monopole and quadrupole (gravity/multipoles.hpp). The walk goes down the tree box
+// by box, from each outer node (the largest nodes of at most local_group_size particles, one
+// task each) through the boxes inside it to the query groups (the octree's groups: the largest
+// nodes of at most group_size particles), deciding acceptance for each box as a whole:
+//   outer  a walk from the root: an accepted node whose centre of mass lies beyond
+//          max_i |x_i - z| / local_ratio of the box centre z goes into the box's local
+//          expansion (gravity/local_expansion.hpp); the other accepted nodes, the opened leaves
+//          and the rejected nodes smaller than the box are left (pending) to the boxes inside;
+//   box    each box below it takes its parent's expansion moved to its own centre (L2L) and
+//          walks its parent's pending list the same way, leaving its own to its children;
+//   group  the walk over its parent's pending list is finished: accepted nodes far enough go
+//          into its expansion, the others into its cell list; opened leaves give particles
 //          (gravity/interaction_lists.hpp).
-// A node accepted for a box is accepted for every box inside it (the criterion's distances only
-// grow), so each pair is counted once and no node stands for particles closer than the
-// criterion allows. Each target adds both expansions, its cells, and its particles. Each outer
-// node is summed by one thread in the walk's fixed order, so the result does not depend on the
-// thread count.
+// This is the downward half of a fast multipole method (Greengard & Rokhlin 1987; in Cartesian
+// form Dehnen 2002, J. Comput. Phys. 179, 27): a far node enters the expansion of the largest
+// box it is far from, once, instead of every group's. A node accepted for a box is accepted for
+// every box inside it (the criterion's distances only grow), so each pair is counted once and no
+// node stands for particles closer than the criterion allows. Each target adds its group's
+// expansion, its cells, and its particles. Each outer node is summed by one thread in the
+// walk's fixed order, so the result does not depend on the thread count.
 //
 // build() copies the sources, orders the copy along the Morton curve of their bounding box,
 // builds the tree and runs the upward pass; compute() walks it. The results are handed back in
@@ -128,7 +132,6 @@ class TreeGravity {
     out.phi.assign(n, S(0));
     if (n == 0) return out;
     const auto& nodes = tree_.nodes();
-    const auto& groups = tree_.groups();
     const S* xs[3] = {tree_.coordinates(0).data(), tree_.coordinates(1).data(), tree_.coordinates(2).data()};
     const S* h = tree_.smoothing_lengths().data();
     const S* m = src_.m.data();
@@ -137,21 +140,13 @@ class TreeGravity {
     long long n_multi = 0, n_direct = 0, n_local = 0;
     const std::size_t outer_size = std::max(prm_.local_group_size, prm_.group_size);
     // The outer nodes: the largest nodes of at most local_group_size particles (each holds
-    // whole query groups, which come in depth-first order), with their groups [first, last).
-    std::vector<std::uint32_t> outer, outer_groups;
+    // whole query groups).
+    std::vector<std::uint32_t> outer;
     for (std::uint32_t k = 0; k < nodes.size();) {
       if (nodes[k].skip == k + 1 || nodes[k].count <= outer_size) {
         outer.push_back(k);
         k = nodes[k].skip;
       } else ++k;
-    }
-    {
-      std::size_t g = 0;
-      for (const std::uint32_t k : outer) {
-        outer_groups.push_back(static_cast<std::uint32_t>(g));
-        while (g < groups.size() && groups[g] < nodes[k].skip) ++g;
-      }
-      outer_groups.push_back(static_cast<std::uint32_t>(g));
     }
     const auto no = static_cast<long long>(outer.size());
     // The walk and sums with the far field (cells, far particles) in type F.
@@ -160,9 +155,109 @@ class TreeGravity {
 #pragma omp parallel reduction(+ : c_multi, c_direct, c_local)
       {
         GravityLists<S, F> lists;
-        NodeList<S> outer_list;
-        std::vector<std::uint32_t> pending;
-        LocalExpansion<local_order, S> outer_exp, expansion;
+        NodeList<S> box_list;
+        // per depth below the outer node: what the box left open, and its expansion
+        std::vector<std::vector<std::uint32_t>> pend(max_depth);
+        std::vector<LocalExpansion<local_order, S>> exps(max_depth);
+        // The group at depth dg: the walk over what its parent box left, its expansion (the
+        // parent's moved to its centre plus its own far field) and the sums at its targets.
+        const auto finish_group = [&](std::uint32_t gk, std::size_t dg) {
+          const TreeNode<3>& grp = nodes[gk];
+          const std::uint32_t g0 = grp.first, gn = grp.count;
+          std::uint32_t flagged = gn;
+          if (targets) {
+            flagged = 0;
+            for (std::uint32_t i = g0; i < g0 + gn; ++i) flagged += (*targets)[src_.origin[i]] ? 1 : 0;
+            if (flagged == 0) return;
+          }
+          LocalExpansion<local_order, S>& expansion = exps[dg];
+          const Frame gf = frame_of(grp, xs, expansion.z, a_old, relative);
+          shift_local(exps[dg - 1], expansion);
+          // The group walk over the pending subtrees: accepted nodes go to the group's local
+          // expansion or its cell list, opened leaves to the particle lists.
+          lists.clear();
+          const auto descend = [&](const TreeNode<3>& nd) {
+            const auto& mo = moments_[static_cast<std::size_t>(&nd - nodes.data())];
+            if (!accepted(nd, mo, grp, gf)) return true;
+            if (gf.far(mo.com[0], mo.com[1], mo.com[2], expansion.z)) lists.local.add(mo, expansion.z);
+            else lists.cells.add(mo, expansion.z);
+            return false;
+          };
+          const auto leaf = [&](const TreeNode<3>& nd) {
+            const S hm = support * S(std::max(nd.hmax, grp.hmax));
+            if (box_gap2(nd, Vec<3, S>::Zero().eval(), gf.lo, gf.hi) < hm * hm)
+              lists.add_near(xs, m, h, nd.first, nd.first + nd.count);
+            else
+              for (std::uint32_t j = nd.first; j < nd.first + nd.count; ++j) {
+                if (gf.far(xs[0][j], xs[1][j], xs[2][j], expansion.z))
+                  lists.local.add_point(m[j], xs[0][j], xs[1][j], xs[2][j], expansion.z);
+                else lists.add_far(xs, m, j, expansion.z);
+              }
+          };
+          for (const std::uint32_t p : pend[dg - 1])
+            for (std::uint32_t k = p; k < nodes[p].skip;) {
+              const TreeNode<3>& nd = nodes[k];
+              if (!descend(nd)) k = nd.skip;
+              else {
+                if (nd.skip == k + 1) leaf(nd);
+                ++k;
+              }
+            }
+          add_to(expansion, lists.local);
+          // The sums, one target at a time over the whole lists.
+          for (std::uint32_t i = g0; i < g0 + gn; ++i) {
+            if (targets && !(*targets)[src_.origin[i]]) continue;
+            const S xi = xs[0][i], yi = xs[1][i], zi = xs[2][i];
+            S a[3] = {0, 0, 0}, ph = 0;
+            local_field(expansion, xi, yi, zi, a, ph);
+            const F yx = F(xi - expansion.z[0]), yy = F(yi - expansion.z[1]), yz = F(zi - expansion.z[2]);
+            if (prm_.quadrupole) cells_field<true>(lists.cells, yx, yy, yz, a, ph);
+            else cells_field<false>(lists.cells, yx, yy, yz, a, ph);
+            newtonian_field(lists.fm.size(), lists.fx.data(), lists.fy.data(), lists.fz.data(), lists.fm.data(), yx, yy,
+                            yz, a, ph);
+            newtonian_field(lists.nm.size(), lists.nx.data(), lists.ny.data(), lists.nz.data(), lists.nm.data(), xi, yi,
+                            zi, a, ph);
+            near_correction<Law>(lists, i, xi, yi, zi, h[i], S(1) / h[i], a, ph);
+            const auto o = static_cast<Eigen::Index>(src_.origin[i]);
+            for (int d = 0; d < 3; ++d) out.a(d, o) = prm_.G * a[d];
+            out.phi[static_cast<std::size_t>(o)] = prm_.G * ph;
+          }
+          c_multi += static_cast<long long>(flagged) * static_cast<long long>(lists.cells.size());
+          c_direct += static_cast<long long>(flagged) * static_cast<long long>(lists.particles());
+          c_local += static_cast<long long>(lists.local.size());
+        };
+        // The box k at depth d (above the groups): the nodes of its parent's pending list that
+        // are accepted for its box and far from its centre join its expansion (the parent's
+        // moved to its centre); the rest is left to its children.
+        const auto refine = [&](const auto& self, std::uint32_t k, std::size_t d) -> void {
+          const TreeNode<3>& q = nodes[k];
+          if (q.skip == k + 1 || q.count <= prm_.group_size) return finish_group(k, d);
+          LocalExpansion<local_order, S>& E = exps[d];
+          const Frame f = frame_of(q, xs, E.z, a_old, relative);
+          shift_local(exps[d - 1], E);
+          std::vector<std::uint32_t>& left = pend[d];
+          left.clear();
+          box_list.clear();
+          for (const std::uint32_t p : pend[d - 1])
+            for (std::uint32_t j = p; j < nodes[p].skip;) {
+              const TreeNode<3>& nd = nodes[j];
+              const auto& mo = moments_[j];
+              if (!accepted(nd, mo, q, f)) {
+                // a node smaller than the box is left whole to its children, a larger one opened
+                if (nd.skip == j + 1 || nd.count < q.count) {
+                  left.push_back(j);
+                  j = nd.skip;
+                } else ++j;
+                continue;
+              }
+              if (f.far(mo.com[0], mo.com[1], mo.com[2], E.z)) box_list.add(mo, E.z);
+              else left.push_back(j);
+              j = nd.skip;
+            }
+          add_to(E, box_list);
+          c_local += static_cast<long long>(box_list.size());
+          for (std::uint32_t c = k + 1; c < q.skip; c = nodes[c].skip) self(self, c, d + 1);
+        };
 #pragma omp for schedule(dynamic, 1)
         for (long long oo = 0; oo < no; ++oo) {
           const auto ok = static_cast<std::size_t>(oo);
@@ -174,14 +269,20 @@ class TreeGravity {
           }
           // The outer walk: the nodes accepted for the whole outer box and far enough from its
           // centre go into its local expansion; the other accepted nodes and the opened leaves
-          // are left (pending) to each of its groups.
+          // are left (pending) to the boxes inside it.
+          LocalExpansion<local_order, S>& outer_exp = exps[0];
           const Frame olo = frame_of(top, xs, outer_exp.z, a_old, relative);
+          std::vector<std::uint32_t>& pending = pend[0];
           pending.clear();
-          outer_list.clear();
+          box_list.clear();
           const auto outer_descend = [&](const TreeNode<3>& nd, const Vec<3, S>&) {
             const auto& mo = moments_[static_cast<std::size_t>(&nd - nodes.data())];
-            if (!accepted(nd, mo, top, olo)) return true;
-            if (olo.far(mo.com[0], mo.com[1], mo.com[2], outer_exp.z)) outer_list.add(mo, outer_exp.z);
+            if (!accepted(nd, mo, top, olo)) {
+              if (nd.count >= top.count) return true;
+              pending.push_back(static_cast<std::uint32_t>(&nd - nodes.data()));  // left whole to the boxes inside
+              return false;
+            }
+            if (olo.far(mo.com[0], mo.com[1], mo.com[2], outer_exp.z)) box_list.add(mo, outer_exp.z);
             else pending.push_back(static_cast<std::uint32_t>(&nd - nodes.data()));
             return false;
           };
@@ -189,72 +290,14 @@ class TreeGravity {
             pending.push_back(static_cast<std::uint32_t>(&nd - nodes.data()));
           };
           traverse(nodes, tree_.box(), olo.lo, olo.hi, std::numeric_limits<S>::infinity(), outer_descend, outer_leaf);
-          gather(outer_exp, outer_list);
-          c_local += static_cast<long long>(outer_list.size());
-          for (std::uint32_t gg = outer_groups[ok]; gg < outer_groups[ok + 1]; ++gg) {
-            const TreeNode<3>& grp = nodes[groups[gg]];
-            const std::uint32_t g0 = grp.first, gn = grp.count;
-            std::uint32_t flagged = gn;
-            if (targets) {
-              flagged = 0;
-              for (std::uint32_t i = g0; i < g0 + gn; ++i) flagged += (*targets)[src_.origin[i]] ? 1 : 0;
-              if (flagged == 0) continue;
-            }
-            const Frame gf = frame_of(grp, xs, expansion.z, a_old, relative);
-            // The group walk over the pending subtrees: accepted nodes go to the group's local
-            // expansion or its cell list, opened leaves to the particle lists.
-            lists.clear();
-            const auto descend = [&](const TreeNode<3>& nd) {
-              const auto& mo = moments_[static_cast<std::size_t>(&nd - nodes.data())];
-              if (!accepted(nd, mo, grp, gf)) return true;
-              if (gf.far(mo.com[0], mo.com[1], mo.com[2], expansion.z)) lists.local.add(mo, expansion.z);
-              else lists.cells.add(mo, expansion.z);
-              return false;
-            };
-            const auto leaf = [&](const TreeNode<3>& nd) {
-              const S hm = support * S(std::max(nd.hmax, grp.hmax));
-              if (box_gap2(nd, Vec<3, S>::Zero().eval(), gf.lo, gf.hi) < hm * hm)
-                lists.add_near(xs, m, h, nd.first, nd.first + nd.count);
-              else
-                for (std::uint32_t j = nd.first; j < nd.first + nd.count; ++j) {
-                  if (gf.far(xs[0][j], xs[1][j], xs[2][j], expansion.z))
-                    lists.local.add_point(m[j], xs[0][j], xs[1][j], xs[2][j], expansion.z);
-                  else lists.add_far(xs, m, j, expansion.z);
-                }
-            };
-            for (const std::uint32_t p : pending)
-              for (std::uint32_t k = p; k < nodes[p].skip;) {
-                const TreeNode<3>& nd = nodes[k];
-                if (!descend(nd)) k = nd.skip;
-                else {
-                  if (nd.skip == k + 1) leaf(nd);
-                  ++k;
-                }
-              }
-            gather(expansion, lists.local);
-            // The sums, one target at a time over the whole lists.
-            for (std::uint32_t i = g0; i < g0 + gn; ++i) {
-              if (targets && !(*targets)[src_.origin[i]]) continue;
-              const S xi = xs[0][i], yi = xs[1][i], zi = xs[2][i];
-              S a[3] = {0, 0, 0}, ph = 0;
-              local_field(outer_exp, xi, yi, zi, a, ph);
-              local_field(expansion, xi, yi, zi, a, ph);
-              const F yx = F(xi - expansion.z[0]), yy = F(yi - expansion.z[1]), yz = F(zi - expansion.z[2]);
-              if (prm_.quadrupole) cells_field<true>(lists.cells, yx, yy, yz, a, ph);
-              else cells_field<false>(lists.cells, yx, yy, yz, a, ph);
-              newtonian_field(lists.fm.size(), lists.fx.data(), lists.fy.data(), lists.fz.data(), lists.fm.data(), yx,
-                              yy, yz, a, ph);
-              newtonian_field(lists.nm.size(), lists.nx.data(), lists.ny.data(), lists.nz.data(), lists.nm.data(), xi,
-                              yi, zi, a, ph);
-              near_correction<Law>(lists, i, xi, yi, zi, h[i], S(1) / h[i], a, ph);
-              const auto o = static_cast<Eigen::Index>(src_.origin[i]);
-              for (int d = 0; d < 3; ++d) out.a(d, o) = prm_.G * a[d];
-              out.phi[static_cast<std::size_t>(o)] = prm_.G * ph;
-            }
-            c_multi += static_cast<long long>(flagged) * static_cast<long long>(lists.cells.size());
-            c_direct += static_cast<long long>(flagged) * static_cast<long long>(lists.particles());
-            c_local += static_cast<long long>(lists.local.size());
-          }
+          outer_exp.F.fill(S(0));
+          add_to(outer_exp, box_list);
+          c_local += static_cast<long long>(box_list.size());
+          // its boxes down to the groups (the outer node may itself be a group)
+          const std::uint32_t k0 = outer[ok];
+          if (top.skip == k0 + 1 || top.count <= prm_.group_size) finish_group(k0, 1);
+          else
+            for (std::uint32_t c = k0 + 1; c < top.skip; c = nodes[c].skip) refine(refine, c, 1);
         }
       }
       n_multi += c_multi;
@@ -276,7 +319,12 @@ class TreeGravity {
  private:
   /// Order P of the local expansions (gravity/local_expansion.hpp): with local_ratio 0.2 its
   /// truncation leaves the errors of the multipoles unchanged (bench/README.md, "Self-gravity").
+  /// A larger ratio is faster at the same alpha, but its truncation error then sets a floor
+  /// that theta or alpha no longer lower; orders 4, 6 and 7 cost more at equal error.
   static constexpr int local_order = 5;
+  /// Levels the walk keeps below an outer node: more than the octree's depth (its keys hold
+  /// 21 levels in 3-D, tree/octree.hpp).
+  static constexpr std::size_t max_depth = 64;
 
   /// A query box (a group or an outer node): its bounds, the squared distance beyond which a
   /// node goes into its local expansion, and its smallest previous |a| (relative criterion).
@@ -331,9 +379,8 @@ class TreeGravity {
     return accept_node(prm_, gap2, hm * hm, d2, mo.size, mo.mass, f.amin);
   }
 
-  /// The expansion L (its centre set) from the nodes of `list`, in list order.
-  void gather(LocalExpansion<local_order, S>& L, const NodeList<S>& list) const {
-    L.F.fill(S(0));
+  /// Add the field of the nodes of `list` to the expansion L (its centre set), in list order.
+  void add_to(LocalExpansion<local_order, S>& L, const NodeList<S>& list) const {
     const auto q = list.quad();
     if (prm_.quadrupole)
       add_nodes_to_local<local_order, true>(L, list.size(), list.m.data(), list.x.data(), list.y.data(), list.z.data(),
