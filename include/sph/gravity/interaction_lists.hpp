@@ -24,6 +24,7 @@
 // A particle never acts on itself; a particle at the same position as i adds its softened
 // potential and no force. Each target's sums run over the lists in their order, so the result
 // is fixed by the walk alone (not by the thread that runs it).
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -38,35 +39,45 @@ namespace sph {
 /// (the group centre).
 template <class T>
 struct NodeList {
-  std::vector<T> m, x, y, z, q0, q1, q2, q3, q4, q5;
+  std::vector<T> m, x, y, z, q0, q1, q2, q3, q4, q5;  ///< the first size() entries are the list
 
-  void clear() {
-    for (auto* v : {&m, &x, &y, &z, &q0, &q1, &q2, &q3, &q4, &q5}) v->clear();
-  }
-  std::size_t size() const { return m.size(); }
+  void clear() { n_ = 0; }
+  std::size_t size() const { return n_; }
   template <class S>
   void add(const NodeMoments<S>& mo, const std::array<S, 3>& o) {
-    m.push_back(T(mo.mass));
-    x.push_back(T(mo.com[0] - o[0]));
-    y.push_back(T(mo.com[1] - o[1]));
-    z.push_back(T(mo.com[2] - o[2]));
-    q0.push_back(T(mo.quad[0]));
-    q1.push_back(T(mo.quad[1]));
-    q2.push_back(T(mo.quad[2]));
-    q3.push_back(T(mo.quad[3]));
-    q4.push_back(T(mo.quad[4]));
-    q5.push_back(T(mo.quad[5]));
+    const std::size_t k = slot();
+    m[k] = T(mo.mass);
+    x[k] = T(mo.com[0] - o[0]);
+    y[k] = T(mo.com[1] - o[1]);
+    z[k] = T(mo.com[2] - o[2]);
+    q0[k] = T(mo.quad[0]);
+    q1[k] = T(mo.quad[1]);
+    q2[k] = T(mo.quad[2]);
+    q3[k] = T(mo.quad[3]);
+    q4[k] = T(mo.quad[4]);
+    q5[k] = T(mo.quad[5]);
   }
   /// A point mass (no quadrupole) at (px, py, pz).
   template <class S>
   void add_point(S mass, S px, S py, S pz, const std::array<S, 3>& o) {
-    m.push_back(T(mass));
-    x.push_back(T(px - o[0]));
-    y.push_back(T(py - o[1]));
-    z.push_back(T(pz - o[2]));
-    for (auto* v : {&q0, &q1, &q2, &q3, &q4, &q5}) v->push_back(T(0));
+    const std::size_t k = slot();
+    m[k] = T(mass);
+    x[k] = T(px - o[0]);
+    y[k] = T(py - o[1]);
+    z[k] = T(pz - o[2]);
+    for (auto* v : {&q0, &q1, &q2, &q3, &q4, &q5}) (*v)[k] = T(0);
   }
   std::array<const T*, 6> quad() const { return {q0.data(), q1.data(), q2.data(), q3.data(), q4.data(), q5.data()}; }
+
+ private:
+  std::size_t n_ = 0;
+  /// The index of a new entry; the arrays grow (doubling) only when full, and keep their size
+  /// across clear(), so a reused list allocates nothing.
+  std::size_t slot() {
+    if (n_ == m.size())
+      for (auto* v : {&m, &x, &y, &z, &q0, &q1, &q2, &q3, &q4, &q5}) v->resize(std::max<std::size_t>(64, 2 * n_));
+    return n_++;
+  }
 };
 
 /// The lists of one group in scalar type S, with the cells and far particles in the far-field
@@ -112,7 +123,7 @@ struct GravityLists {
 /// quadrupole terms only when Quadrupole).
 template <bool Quadrupole, class S, class T>
 inline void cells_field(const NodeList<T>& L, T xi, T yi, T zi, S a[3], S& phi) {
-  const std::size_t nc = L.m.size();
+  const std::size_t nc = L.size();
   const T *cm = L.m.data(), *cx = L.x.data(), *cy = L.y.data(), *cz = L.z.data();
   const T *q0 = L.q0.data(), *q1 = L.q1.data(), *q2 = L.q2.data(), *q3 = L.q3.data(), *q4 = L.q4.data(),
           *q5 = L.q5.data();
