@@ -79,6 +79,7 @@ struct HydroFlags {
   std::optional<double> alpha_initial;  ///< alpha_i at t = 0 with an evolving switch (SwitchParams)
   std::string time_steps = "global";    ///< global | bins (integrate/time_bins.hpp)
   double corrector = 0;                 ///< velocity corrector tolerance (TimestepParams; 0 = off)
+  double limiter = 4;                   ///< bins: TimestepParams::limiter (0: off, else >= 2)
   std::optional<double> t_end;          ///< default: per example
   double gamma = 5.0 / 3.0;
   std::string out;  ///< default: output/<program>
@@ -133,6 +134,10 @@ inline void add_hydro_flags(CommandLine& cl, HydroFlags& f, const std::string& p
          "limiter and wake-up)")
       .choices({"global", "bins"})
       .show_default();
+  cl.add("--limiter", f.limiter,
+         "bins: a particle's step is at most this times the smallest step of its neighbours (Saitoh & Makino "
+         "2009), and a neighbour's longer step is cut short (wake-up): 0 (off) or >= 2")
+      .show_default();
   cl.add("--corrector", f.corrector,
          "evaluate the forces again when the final kick moves a velocity by more than this times v_sig (0: off)")
       .range(0, 1)
@@ -167,6 +172,8 @@ inline std::optional<FlagError> check_hydro_flags(HydroFlags& f) {
     return FlagError{"--conductivity", message("alpha_u must be finite and >= 0, got ", f.conductivity)};
   if (!(f.xsph >= 0 && f.xsph <= 1)) return FlagError{"--xsph", message("epsilon must lie in [0, 1], got ", f.xsph)};
   if (!(f.cfl > 0 && f.cfl <= 1)) return FlagError{"--cfl", message("must satisfy 0 < cfl <= 1, got ", f.cfl)};
+  if (!(f.limiter == 0 || (f.limiter >= 2 && finite(f.limiter))))
+    return FlagError{"--limiter", message("must be 0 (off) or a finite factor >= 2, got ", f.limiter)};
   if (f.alpha_initial && !(*f.alpha_initial >= 0 && *f.alpha_initial <= 1))
     return FlagError{"--alpha-initial", message("must lie in [0, 1], got ", *f.alpha_initial)};
   if (f.t_end && (!(*f.t_end > 0) || !finite(*f.t_end)))
@@ -244,6 +251,7 @@ Parameters<Scene> make_parameters(const HydroFlags& f, Physics base) {
   prm.time.courant = f.cfl;
   prm.time.stepping = f.time_steps == "bins" ? TimeStepping::bins : TimeStepping::global;
   prm.time.velocity_tolerance = f.corrector;
+  prm.time.limiter = f.limiter;
   prm.force.conductivity.alpha_u = f.conductivity;
   prm.force.xsph.epsilon = f.xsph;
   prm.force.viscosity.beta_follows_alpha = f.viscosity_beta == "switched";
@@ -291,6 +299,7 @@ inline std::map<std::string, std::string> physics_flags(const HydroFlags& f, con
           {"Flags:--gamma", num(f.gamma)},
           {"Flags:--time-steps", f.time_steps},
           {"Flags:--corrector", num(f.corrector)},
+          {"Flags:--limiter", num(f.limiter)},
           {"Flags:--gradients", f.gradients},
           {"Flags:--viscosity-beta", f.viscosity_beta}};
 }
