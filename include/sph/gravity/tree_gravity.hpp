@@ -9,12 +9,12 @@
 // by box, from each outer node (the largest nodes of at most local_group_size particles, one
 // task each) through the boxes inside it to the query groups (the octree's groups: the largest
 // nodes of at most group_size particles), deciding acceptance for each box as a whole:
-//   outer  a walk from the root: an accepted node whose centre of mass lies beyond
-//          max_i |x_i - z| / local_ratio of the box centre z goes into the box's local
-//          expansion (gravity/local_expansion.hpp); the other accepted nodes, the opened leaves
-//          and the rejected nodes smaller than the box are left (pending) to the boxes inside;
-//   box    each box below it takes its parent's expansion moved to its own centre (L2L) and
-//          walks its parent's pending list the same way, leaving its own to its children;
+//   box    a box walks the subtrees its parent left pending (for an outer node, the whole
+//          tree): an accepted node whose centre of mass lies beyond max_i |x_i - z| /
+//          local_ratio of the box centre z goes into the box's local expansion
+//          (gravity/local_expansion.hpp), added to its parent's moved to z (L2L); the other
+//          accepted nodes, the leaves and the rejected nodes smaller than the box are left
+//          pending to its children;
 //   group  the walk over its parent's pending list is finished: accepted nodes far enough go
 //          into its expansion, the others into its cell list; opened leaves give particles
 //          (gravity/interaction_lists.hpp).
@@ -194,15 +194,7 @@ class TreeGravity {
                 else lists.add_far(xs, m, j, expansion.z);
               }
           };
-          for (const std::uint32_t p : pend[dg - 1])
-            for (std::uint32_t k = p; k < nodes[p].skip;) {
-              const TreeNode<3>& nd = nodes[k];
-              if (!descend(nd)) k = nd.skip;
-              else {
-                if (nd.skip == k + 1) leaf(nd);
-                ++k;
-              }
-            }
+          for (const std::uint32_t p : pend[dg - 1]) traverse_subtree(nodes, p, descend, leaf);
           add_to(expansion, lists.local);
           // The sums, one target at a time over the whole lists.
           for (std::uint32_t i = g0; i < g0 + gn; ++i) {
@@ -238,22 +230,19 @@ class TreeGravity {
           std::vector<std::uint32_t>& left = pend[d];
           left.clear();
           box_list.clear();
-          for (const std::uint32_t p : pend[d - 1])
-            for (std::uint32_t j = p; j < nodes[p].skip;) {
-              const TreeNode<3>& nd = nodes[j];
-              const auto& mo = moments_[j];
-              if (!accepted(nd, mo, q, f)) {
-                // a node smaller than the box is left whole to its children, a larger one opened
-                if (nd.skip == j + 1 || nd.count < q.count) {
-                  left.push_back(j);
-                  j = nd.skip;
-                } else ++j;
-                continue;
-              }
-              if (f.far(mo.com[0], mo.com[1], mo.com[2], E.z)) box_list.add(mo, E.z);
-              else left.push_back(j);
-              j = nd.skip;
-            }
+          const auto split = [&](const TreeNode<3>& nd) {
+            const auto j = static_cast<std::uint32_t>(&nd - nodes.data());
+            const auto& mo = moments_[j];
+            if (!accepted(nd, mo, q, f)) {
+              // a node smaller than the box (or a leaf) is left whole to its children, a larger
+              // one opened
+              if (nd.skip == j + 1 || nd.count < q.count) left.push_back(j);
+              else return true;
+            } else if (f.far(mo.com[0], mo.com[1], mo.com[2], E.z)) box_list.add(mo, E.z);
+            else left.push_back(j);
+            return false;
+          };
+          for (const std::uint32_t p : pend[d - 1]) traverse_subtree(nodes, p, split, [](const TreeNode<3>&) {});
           add_to(E, box_list);
           c_local += static_cast<long long>(box_list.size());
           for (std::uint32_t c = k + 1; c < q.skip; c = nodes[c].skip) self(self, c, d + 1);
@@ -267,37 +256,11 @@ class TreeGravity {
             for (std::uint32_t i = top.first; i < top.first + top.count && !any; ++i) any = (*targets)[src_.origin[i]];
             if (!any) continue;
           }
-          // The outer walk: the nodes accepted for the whole outer box and far enough from its
-          // centre go into its local expansion; the other accepted nodes and the opened leaves
-          // are left (pending) to the boxes inside it.
-          LocalExpansion<local_order, S>& outer_exp = exps[0];
-          const Frame olo = frame_of(top, xs, outer_exp.z, a_old, relative);
-          std::vector<std::uint32_t>& pending = pend[0];
-          pending.clear();
-          box_list.clear();
-          const auto outer_descend = [&](const TreeNode<3>& nd, const Vec<3, S>&) {
-            const auto& mo = moments_[static_cast<std::size_t>(&nd - nodes.data())];
-            if (!accepted(nd, mo, top, olo)) {
-              if (nd.count >= top.count) return true;
-              pending.push_back(static_cast<std::uint32_t>(&nd - nodes.data()));  // left whole to the boxes inside
-              return false;
-            }
-            if (olo.far(mo.com[0], mo.com[1], mo.com[2], outer_exp.z)) box_list.add(mo, outer_exp.z);
-            else pending.push_back(static_cast<std::uint32_t>(&nd - nodes.data()));
-            return false;
-          };
-          const auto outer_leaf = [&](const TreeNode<3>& nd, const Vec<3, S>&) {
-            pending.push_back(static_cast<std::uint32_t>(&nd - nodes.data()));
-          };
-          traverse(nodes, tree_.box(), olo.lo, olo.hi, std::numeric_limits<S>::infinity(), outer_descend, outer_leaf);
-          outer_exp.F.fill(S(0));
-          add_to(outer_exp, box_list);
-          c_local += static_cast<long long>(box_list.size());
-          // its boxes down to the groups (the outer node may itself be a group)
-          const std::uint32_t k0 = outer[ok];
-          if (top.skip == k0 + 1 || top.count <= prm_.group_size) finish_group(k0, 1);
-          else
-            for (std::uint32_t c = k0 + 1; c < top.skip; c = nodes[c].skip) refine(refine, c, 1);
+          // The outer node's walk starts from the whole tree, left open by a parent with no
+          // far field; it goes down its boxes to its groups (it may itself be a group).
+          pend[0].assign(1, 0);
+          exps[0].F.fill(S(0));
+          refine(refine, outer[ok], 1);
         }
       }
       n_multi += c_multi;

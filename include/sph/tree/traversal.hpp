@@ -95,4 +95,19 @@ void traverse(const std::vector<TreeNode<D>>& nodes, const Box<D, S>& box, const
   }
 }
 
+/// The same walk over the subtree of node `top` alone, without periodic images: descend(node)
+/// and leaf(node) as above, for a walk that resumes from nodes an earlier walk left open.
+template <int D, class Descend, class Leaf>
+void traverse_subtree(const std::vector<TreeNode<D>>& nodes, std::uint32_t top, Descend&& descend, Leaf&& leaf) {
+  for (std::uint32_t c = top; c < nodes[top].skip;) {
+    const TreeNode<D>& nd = nodes[c];
+    if (descend(nd)) {
+      if (nd.skip == c + 1) leaf(nd);
+      ++c;
+    } else {
+      c = nd.skip;
+    }
+  }
+}
+
 }  // namespace sph
