@@ -103,19 +103,21 @@ function(sph_use_pch target)
   endif()
 endfunction()
 
-# ---- sph_simd : run-time choice of the neighbour filter's instruction set ---------------------
-# The project's own targets link it: the filter (tree/candidate_filter-inl.hpp) is compiled once
-# per instruction set of the architecture and the best one the CPU has runs, so the portable
-# release build is fast on AVX2 and AVX-512 machines alike. Every translation unit of a program
+# ---- sph_simd : run-time choice of the instruction set of the innermost loops -----------------
+# The project's own targets link it: the neighbour filter (tree/candidate_filter-inl.hpp) and the
+# gravity group sums (gravity/group_sums.hpp) are compiled once per instruction set of the
+# architecture and the best one the CPU has runs, so the portable release build is fast on AVX2
+# and AVX-512 machines alike. Every translation unit of a program
 # must agree on SPH_SIMD_DISPATCH, which is why it travels with this target (PUBLIC).
-option(SPH_SIMD_DISPATCH "The project's own programs choose the neighbour filter's SIMD at run time" ON)
+option(SPH_SIMD_DISPATCH "The project's own programs choose the SIMD of the neighbour filter and gravity sums at run time" ON)
 add_library(sph_simd INTERFACE)
 if(SPH_TOP_LEVEL AND SPH_SIMD_DISPATCH)
-  add_library(sph_simd_targets STATIC src/simd/candidate_filter_targets.cpp)
+  add_library(sph_simd_targets STATIC src/simd/candidate_filter_targets.cpp src/simd/gravity_targets.cpp)
   target_include_directories(sph_simd_targets PRIVATE ${PROJECT_SOURCE_DIR}/src)
   target_compile_definitions(sph_simd_targets PUBLIC SPH_SIMD_DISPATCH)
-  # r^2 without fused multiply-adds: the same bits on every instruction set.
-  target_compile_options(sph_simd_targets PRIVATE -ffp-contract=off)
+  # The filter's r^2 without fused multiply-adds: the same bits on every instruction set. The
+  # gravity sums take them where the set has them (their bits differ between sets anyway).
+  set_source_files_properties(src/simd/candidate_filter_targets.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
   target_link_libraries(sph_simd_targets PUBLIC sph::sph PRIVATE sph_warnings)
   target_link_libraries(sph_simd INTERFACE sph_simd_targets)
 endif()

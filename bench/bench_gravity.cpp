@@ -11,6 +11,7 @@
 //                 [--criterion geometric,relative] [--alpha 0.001,0.0025]
 //                 [--threads 1,2] [--sample 1000] [--eps 0.01] [--repeat 3] [--direct-max 2e5]
 //                 [--write-particles PREFIX] [--local-ratio 0.2] [--group-size 128] [--outer-size 1024] [--single]
+//                 [--simd AVX2]
 //
 // --write-particles PREFIX writes, per distribution and N, the particles, the sample and its
 // exact accelerations to PREFIX_<dist>_<n>.bin, for a peer code timed on the same particles
@@ -29,8 +30,9 @@
 // alpha (relative only), local_ratio, group_size, outer_size (gravity/opening.hpp's parameters
 // of the walk, single: --single sums cells and far particles in float; --local-ratio 0
 // evaluates every accepted node at every target) and local_per_particle (nodes and particles
-// gathered into local expansions, once per expansion). Run it alone on the machine: the
-// timings mean nothing on shared cores.
+// gathered into local expansions, once per expansion), gravity_simd (the instruction set of the
+// group sums, gravity/group_sums.hpp; --simd NAME caps it at the neighbour filter's NAME). Run it alone on the machine:
+// the timings mean nothing on shared cores.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -74,6 +76,15 @@ std::vector<std::string> parse_words(const std::string& s) {
   return out;
 }
 
+/// The instruction set the gravity sums run (gravity/group_sums.hpp).
+const char* gravity_simd() {
+#if defined(SPH_SIMD_DISPATCH)
+  return sph::detail::gravity_simd_target();
+#else
+  return sph::detail::simd_target();  // static: the compiler flags' set, as for the filter
+#endif
+}
+
 double seconds_since(clock_type::time_point t0) {
   return std::chrono::duration<double>(clock_type::now() - t0).count();
 }
@@ -112,7 +123,12 @@ int main(int argc, char** argv) {
          "largest outer node (one task of the walk, which goes down its boxes to the groups)")
       .range(1, 1 << 30);
   cl.add("--write-particles", write_prefix, "write particles, sample and exact forces to PREFIX_<dist>_<n>.bin");
+  std::string simd;
+  cl.add("--simd", simd,
+         "instruction set of the neighbour filter, and at most that of the gravity sums (AVX3, AVX2, SSE4, ...; "
+         "default: the best this CPU runs)");
   if (auto exit_code = cl.parse(argc, argv)) return *exit_code;
+  if (!bench::choose_simd(simd, "bench_gravity")) return 2;
   std::printf("%s\n", bench::build_line().c_str());
   for (const auto& w : parse_words(dists))
     if (w != "plummer" && w != "uniform-sphere") {
@@ -317,14 +333,14 @@ int main(int argc, char** argv) {
               "\"us_per_particle\": %.6g, \"build_us_per_particle\": %.6g, \"walk_us_per_particle\": %.6g, "
               "\"err_p50\": %.4g, \"err_p99\": %.4g, \"err_max\": %.4g, \"bytes_per_particle\": %.6g, "
               "\"interactions_per_particle\": %.6g, \"cells_per_particle\": %.6g, \"particles_per_particle\": %.6g, "
-              "\"criterion\": \"%s\"%s}\n",
+              "\"criterion\": \"%s\"%s, \"gravity_simd\": \"%s\"}\n",
               dist.c_str(), n, theta, th, monopole ? "false" : "true", single ? "true" : "false", local_ratio,
               group_size, outer_size, double(counts.local) / double(n), 1e6 * best / double(n),
               1e6 * best_build / double(n), 1e6 * best_walk / double(n), q(0.5), q(0.99), err.back(),
               double(bytes) / double(n), double(counts.multipole + counts.direct) / double(n),
               double(counts.multipole) / double(n), double(counts.direct) / double(n),
               cf.relative ? "relative" : "geometric",
-              cf.relative ? (", \"alpha\": " + std::to_string(cf.alpha)).c_str() : "");
+              cf.relative ? (", \"alpha\": " + std::to_string(cf.alpha)).c_str() : "", gravity_simd());
           std::fflush(stdout);
         }
       }

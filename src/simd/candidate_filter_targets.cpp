@@ -141,6 +141,7 @@ SPH_FILTERS(SPH_INSTANTIATE)
 #undef SPH_INSTANTIATE
 
 const char* simd_target() { return hwy::TargetName(chosen().entry->bit); }
+std::int64_t simd_target_bit() { return chosen().entry->bit; }
 std::size_t simd_lanes_double() { return chosen().entry->lanes(); }
 
 std::size_t simd_targets(SimdTarget* out, std::size_t capacity) {

@@ -30,6 +30,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "sph/core/inline.hpp"
 #include "sph/gravity/multipoles.hpp"
 
 namespace sph {
@@ -80,6 +81,14 @@ struct NodeList {
   }
 };
 
+/// A view of a group's near particles: positions, masses, h and tree indices.
+template <class S>
+struct NearParticles {
+  const S *x, *y, *z, *m, *h;
+  const std::uint32_t* index;
+  std::size_t n;
+};
+
 /// The lists of one group in scalar type S, with the cells and far particles in the far-field
 /// type F (positions relative to the group centre).
 template <class S, class F = S>
@@ -100,6 +109,9 @@ struct GravityLists {
     ni.clear();
   }
   std::size_t particles() const { return fm.size() + nm.size(); }
+  NearParticles<S> near() const {
+    return {nx.data(), ny.data(), nz.data(), nm.data(), nh.data(), ni.data(), nm.size()};
+  }
 
   /// Far particle j of the tree's order (x[d] the coordinates, m the masses), o the group centre.
   void add_far(const S* const x[3], const S* m, std::uint32_t j, const std::array<S, 3>& o) {
@@ -122,7 +134,7 @@ struct GravityLists {
 /// The cells' field at target (xi, yi, zi), added to a[3] and phi (the header's formulae;
 /// quadrupole terms only when Quadrupole).
 template <bool Quadrupole, class S, class T>
-inline void cells_field(const NodeList<T>& L, T xi, T yi, T zi, S a[3], S& phi) {
+SPH_ALWAYS_INLINE void cells_field(const NodeList<T>& L, T xi, T yi, T zi, S a[3], S& phi) {
   const std::size_t nc = L.size();
   const T *cm = L.m.data(), *cx = L.x.data(), *cy = L.y.data(), *cz = L.z.data();
   const T *q0 = L.q0.data(), *q1 = L.q1.data(), *q2 = L.q2.data(), *q3 = L.q3.data(), *q4 = L.q4.data(),
@@ -161,8 +173,8 @@ inline void cells_field(const NodeList<T>& L, T xi, T yi, T zi, S a[3], S& phi) 
 /// The Newtonian field of n particles (x, y, z, m) at target (xi, yi, zi): pairs at zero
 /// distance (the target itself, or a coincident particle) add nothing here.
 template <class S, class T>
-inline void newtonian_field(std::size_t n, const T* x, const T* y, const T* z, const T* m, T xi, T yi, T zi, S a[3],
-                            S& phi) {
+SPH_ALWAYS_INLINE void newtonian_field(std::size_t n, const T* x, const T* y, const T* z, const T* m, T xi, T yi, T zi,
+                                       S a[3], S& phi) {
   T ax = 0, ay = 0, az = 0, ph = 0;
 #pragma omp simd reduction(+ : ax, ay, az, ph)
   for (std::size_t j = 0; j < n; ++j) {
@@ -184,23 +196,26 @@ inline void newtonian_field(std::size_t n, const T* x, const T* y, const T* z, c
 
 /// The softened law's correction over the near particles for target i (tree index i, position
 /// xi, softening h_i with hinv = 1/h_i): pairs closer than support max(h_i, h_j) exchange the
-/// Newtonian law (added by newtonian_field) for the softened one.
-template <class Law, class S, class F>
-inline void near_correction(const GravityLists<S, F>& L, std::uint32_t i, S xi, S yi, S zi, S hi, S hinv, S a[3],
-                            S& phi) {
-  const std::size_t n = L.nm.size();
+/// Newtonian law (added by newtonian_field) for the softened one. A branch skips the pairs
+/// beyond reach: computing every pair and masking them out vectorises, but is slower even with
+/// 8 doubles per vector (bench/README.md, "Self-gravity").
+template <class Law, class S>
+SPH_ALWAYS_INLINE void near_correction(const NearParticles<S>& L, std::uint32_t i, S xi, S yi, S zi, S hi, S hinv,
+                                       S a[3], S& phi) {
   const S support = Law::support;
+  const S *x = L.x, *y = L.y, *z = L.z, *m = L.m, *h = L.h;
+  const std::uint32_t* index = L.index;
   S ax = 0, ay = 0, az = 0, ph = 0;
-  for (std::size_t j = 0; j < n; ++j) {
-    const S dx = xi - L.nx[j], dy = yi - L.ny[j], dz = zi - L.nz[j];
+  for (std::size_t j = 0; j < L.n; ++j) {
+    const S dx = xi - x[j], dy = yi - y[j], dz = zi - z[j];
     const S r2 = dx * dx + dy * dy + dz * dz;
-    const S hm = support * std::max(hi, L.nh[j]);
-    if (!(r2 < hm * hm) || L.ni[j] == i) continue;
+    const S hm = support * std::max(hi, h[j]);
+    if (!(r2 < hm * hm) || index[j] == i) continue;
     const S r = std::sqrt(r2);
     S pi, fi, pj, fj;
     Law::pair(r2, r, hinv, pi, fi);
-    Law::pair(r2, r, S(1) / L.nh[j], pj, fj);
-    const S mj = L.nm[j], w = S(0.5) * mj;
+    Law::pair(r2, r, S(1) / h[j], pj, fj);
+    const S mj = m[j], w = S(0.5) * mj;
     const S ri = r > S(0) ? S(1) / r : S(0);
     const S df = w * (fi + fj) - mj * ri * ri * ri;  // softened minus Newtonian
     ax -= df * dx;

@@ -37,6 +37,8 @@
 #include <cstddef>
 #include <utility>
 
+#include "sph/core/inline.hpp"
+
 namespace sph {
 
 template <int P>
@@ -129,17 +131,12 @@ struct LocalExpansion {
 
 namespace detail {
 
-// The unrolled steps below must be inlined into the vectorised node loop (one straight-line
-// body per lane); GCC and Clang are told so, others decide themselves.
-#if defined(__GNUC__) || defined(__clang__)
-#define SPH_LOCAL_EXPANSION_INLINE [[gnu::always_inline]] inline
-#else
-#define SPH_LOCAL_EXPANSION_INLINE inline
-#endif
+// The unrolled steps below are inlined into the vectorised node loop (one straight-line body per
+// lane).
 
 /// One b_t of the header's recurrence from the b of lower degree (t > 0).
 template <int P, std::size_t t, class S>
-SPH_LOCAL_EXPANSION_INLINE void inverse_distance_step(S Rx, S Ry, S Rz, S r2inv, S* b) {
+SPH_ALWAYS_INLINE void inverse_distance_step(S Rx, S Ry, S Rz, S r2inv, S* b) {
   if constexpr (t > 0) {
     constexpr auto e = TaylorTerms<P>::terms[t];
     constexpr int n = e.degree;
@@ -158,15 +155,14 @@ SPH_LOCAL_EXPANSION_INLINE void inverse_distance_step(S Rx, S Ry, S Rz, S r2inv,
 
 /// b_k = (1/k!) d^k (1/|R|) for |k| <= P (the header's recurrence); r2inv = 1/|R|^2, ri = 1/|R|.
 template <int P, class S, std::size_t... T>
-SPH_LOCAL_EXPANSION_INLINE void taylor_of_inverse_distance(S Rx, S Ry, S Rz, S r2inv, S ri, S* b,
-                                                           std::index_sequence<T...>) {
+SPH_ALWAYS_INLINE void taylor_of_inverse_distance(S Rx, S Ry, S Rz, S r2inv, S ri, S* b, std::index_sequence<T...>) {
   b[0] = ri;
   (inverse_distance_step<P, T>(Rx, Ry, Rz, r2inv, b), ...);
 }
 
 /// F_t = -[M b_t + (1/6) sum_ab Q_ab ((k+e_a+e_b)!/k!) b_{k+e_a+e_b}] for one term t.
 template <int P, bool Quadrupole, std::size_t t, class S>
-SPH_LOCAL_EXPANSION_INLINE void m2l_step(S M, S qxx, S qxy, S qxz, S qyy, S qyz, S qzz, const S* b, S* F) {
+SPH_ALWAYS_INLINE void m2l_step(S M, S qxx, S qxy, S qxz, S qyy, S qyz, S qzz, const S* b, S* F) {
   constexpr auto e = TaylorTerms<P>::terms[t];
   S v = M * b[t];
   if constexpr (Quadrupole && e.degree + 2 <= P) {
@@ -181,22 +177,21 @@ SPH_LOCAL_EXPANSION_INLINE void m2l_step(S M, S qxx, S qxy, S qxz, S qyy, S qyz,
 
 /// The header's M2L for every term.
 template <int P, bool Quadrupole, class S, std::size_t... T>
-SPH_LOCAL_EXPANSION_INLINE void set_m2l(S M, S qxx, S qxy, S qxz, S qyy, S qyz, S qzz, const S* b, S* F,
-                                        std::index_sequence<T...>) {
+SPH_ALWAYS_INLINE void set_m2l(S M, S qxx, S qxy, S qxz, S qyy, S qyz, S qzz, const S* b, S* F,
+                               std::index_sequence<T...>) {
   (m2l_step<P, Quadrupole, T>(M, qxx, qxy, qxz, qyy, qyz, qzz, b, F), ...);
 }
 
 /// buf[t * stride + w] = F[t] for every t.
 template <class S, std::size_t... T>
-SPH_LOCAL_EXPANSION_INLINE void store_column(const S* F, S* buf, std::size_t stride, std::size_t w,
-                                             std::index_sequence<T...>) {
+SPH_ALWAYS_INLINE void store_column(const S* F, S* buf, std::size_t stride, std::size_t w, std::index_sequence<T...>) {
   ((buf[T * stride + w] = F[T]), ...);
 }
 
 /// One term of the L2P sums: y^k from y^(k - e_i) of the first axis with k_i > 0, then phi and
 /// the gradient.
 template <int P, std::size_t t, class S>
-SPH_LOCAL_EXPANSION_INLINE void l2p_step(const S* F, S yx, S yy, S yz, S* pw, S& ax, S& ay, S& az, S& ph) {
+SPH_ALWAYS_INLINE void l2p_step(const S* F, S yx, S yy, S yz, S* pw, S& ax, S& ay, S& az, S& ph) {
   constexpr auto e = TaylorTerms<P>::terms[t];
   if constexpr (t > 0) {
     if constexpr (e.minus1[0] >= 0) pw[t] = pw[e.minus1[0]] * yx;
@@ -211,7 +206,7 @@ SPH_LOCAL_EXPANSION_INLINE void l2p_step(const S* F, S yx, S yy, S yz, S* pw, S&
 
 /// phi = sum_k F_k y^k and a = -sum_k F_k k_a y^(k - e_a) (the header's L2P).
 template <int P, class S, std::size_t... T>
-SPH_LOCAL_EXPANSION_INLINE void eval_l2p(const S* F, S yx, S yy, S yz, S a[3], S& phi, std::index_sequence<T...>) {
+SPH_ALWAYS_INLINE void eval_l2p(const S* F, S yx, S yy, S yz, S a[3], S& phi, std::index_sequence<T...>) {
   S pw[TaylorTerms<P>::size];
   pw[0] = S(1);
   S ax = 0, ay = 0, az = 0, ph = 0;
@@ -222,8 +217,6 @@ SPH_LOCAL_EXPANSION_INLINE void eval_l2p(const S* F, S yx, S yy, S yz, S a[3], S
   phi += ph;
 }
 
-#undef SPH_LOCAL_EXPANSION_INLINE
-
 }  // namespace detail
 
 /// Add to L the field of n nodes (mass m, centre of mass (x, y, z) relative to the expansion
@@ -233,8 +226,8 @@ SPH_LOCAL_EXPANSION_INLINE void eval_l2p(const S* F, S yx, S yy, S yz, S a[3], S
 /// vectorises), then each coefficient summed over the block in node order; the result depends
 /// on the list alone.
 template <int P, bool Quadrupole, class S>
-inline void add_nodes_to_local(LocalExpansion<P, S>& L, std::size_t n, const S* m, const S* x, const S* y, const S* z,
-                               const S* const q[6]) {
+SPH_ALWAYS_INLINE void add_nodes_to_local(LocalExpansion<P, S>& L, std::size_t n, const S* m, const S* x, const S* y,
+                                          const S* z, const S* const q[6]) {
   constexpr int NT = TaylorTerms<P>::size;
   constexpr std::size_t B = 64;
   alignas(64) S buf[NT][B];
@@ -283,7 +276,7 @@ inline void shift_local(const LocalExpansion<P, S>& from, LocalExpansion<P, S>& 
 
 /// The expansion's potential and acceleration (per unit G) at x = (xi, yi, zi), added to a, phi.
 template <int P, class S>
-inline void local_field(const LocalExpansion<P, S>& L, S xi, S yi, S zi, S a[3], S& phi) {
+SPH_ALWAYS_INLINE void local_field(const LocalExpansion<P, S>& L, S xi, S yi, S zi, S a[3], S& phi) {
   detail::eval_l2p<P>(L.F.data(), xi - L.z[0], yi - L.z[1], zi - L.z[2], a, phi,
                       std::make_index_sequence<TaylorTerms<P>::size>{});
 }

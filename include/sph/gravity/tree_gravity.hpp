@@ -38,6 +38,7 @@
 
 #include "sph/core/box.hpp"
 #include "sph/core/errors.hpp"
+#include "sph/gravity/group_sums.hpp"
 #include "sph/gravity/interaction_lists.hpp"
 #include "sph/gravity/local_expansion.hpp"
 #include "sph/gravity/multipoles.hpp"
@@ -156,6 +157,7 @@ class TreeGravity {
       {
         GravityLists<S, F> lists;
         NodeList<S> box_list;
+        TargetScratch scratch;
         // per depth below the outer node: what the box left open, and its expansion
         std::vector<std::vector<std::uint32_t>> pend(max_depth);
         std::vector<LocalExpansion<local_order, S>> exps(max_depth);
@@ -195,24 +197,22 @@ class TreeGravity {
               }
           };
           for (const std::uint32_t p : pend[dg - 1]) traverse_subtree(nodes, p, descend, leaf);
-          add_to(expansion, lists.local);
-          // The sums, one target at a time over the whole lists.
-          for (std::uint32_t i = g0; i < g0 + gn; ++i) {
-            if (targets && !(*targets)[src_.origin[i]]) continue;
-            const S xi = xs[0][i], yi = xs[1][i], zi = xs[2][i];
-            S a[3] = {0, 0, 0}, ph = 0;
-            local_field(expansion, xi, yi, zi, a, ph);
-            const F yx = F(xi - expansion.z[0]), yy = F(yi - expansion.z[1]), yz = F(zi - expansion.z[2]);
-            if (prm_.quadrupole) cells_field<true>(lists.cells, yx, yy, yz, a, ph);
-            else cells_field<false>(lists.cells, yx, yy, yz, a, ph);
-            newtonian_field(lists.fm.size(), lists.fx.data(), lists.fy.data(), lists.fz.data(), lists.fm.data(), yx, yy,
-                            yz, a, ph);
-            newtonian_field(lists.nm.size(), lists.nx.data(), lists.ny.data(), lists.nz.data(), lists.nm.data(), xi, yi,
-                            zi, a, ph);
-            near_correction<Law>(lists, i, xi, yi, zi, h[i], S(1) / h[i], a, ph);
-            const auto o = static_cast<Eigen::Index>(src_.origin[i]);
-            for (int d = 0; d < 3; ++d) out.a(d, o) = prm_.G * a[d];
-            out.phi[static_cast<std::size_t>(o)] = prm_.G * ph;
+          list_to_local(expansion, lists.local, prm_.quadrupole);
+          // The sums over the whole lists at every target, then the near particles' softening
+          // (gravity/group_sums.hpp).
+          scratch.resize(gn);
+          std::size_t nt = 0;
+          for (std::uint32_t i = g0; i < g0 + gn; ++i)
+            if (!targets || (*targets)[src_.origin[i]]) scratch.index[nt++] = i;
+          const GroupTargets<S> tg = scratch.targets(xs, nt);
+          group_sums(expansion, lists, tg, prm_.quadrupole);
+          near_sums<Law>(lists.near(), tg, h);
+          for (std::size_t k = 0; k < nt; ++k) {
+            const auto o = static_cast<Eigen::Index>(src_.origin[scratch.index[k]]);
+            out.a(0, o) = prm_.G * scratch.ax[k];
+            out.a(1, o) = prm_.G * scratch.ay[k];
+            out.a(2, o) = prm_.G * scratch.az[k];
+            out.phi[static_cast<std::size_t>(o)] = prm_.G * scratch.phi[k];
           }
           c_multi += static_cast<long long>(flagged) * static_cast<long long>(lists.cells.size());
           c_direct += static_cast<long long>(flagged) * static_cast<long long>(lists.particles());
@@ -243,7 +243,7 @@ class TreeGravity {
             return false;
           };
           for (const std::uint32_t p : pend[d - 1]) traverse_subtree(nodes, p, split, [](const TreeNode<3>&) {});
-          add_to(E, box_list);
+          list_to_local(E, box_list, prm_.quadrupole);
           c_local += static_cast<long long>(box_list.size());
           for (std::uint32_t c = k + 1; c < q.skip; c = nodes[c].skip) self(self, c, d + 1);
         };
@@ -342,16 +342,20 @@ class TreeGravity {
     return accept_node(prm_, gap2, hm * hm, d2, mo.size, mo.mass, f.amin);
   }
 
-  /// Add the field of the nodes of `list` to the expansion L (its centre set), in list order.
-  void add_to(LocalExpansion<local_order, S>& L, const NodeList<S>& list) const {
-    const auto q = list.quad();
-    if (prm_.quadrupole)
-      add_nodes_to_local<local_order, true>(L, list.size(), list.m.data(), list.x.data(), list.y.data(), list.z.data(),
-                                            q.data());
-    else
-      add_nodes_to_local<local_order, false>(L, list.size(), list.m.data(), list.x.data(), list.y.data(), list.z.data(),
-                                             q.data());
-  }
+  /// One thread's targets of a group and their sums (gravity/group_sums.hpp); the arrays keep
+  /// their size across groups.
+  struct TargetScratch {
+    std::vector<std::uint32_t> index;
+    std::vector<S> ax, ay, az, phi;
+    void resize(std::size_t n) {
+      if (index.size() >= n) return;
+      index.resize(n);
+      for (auto* v : {&ax, &ay, &az, &phi}) v->resize(n);
+    }
+    GroupTargets<S> targets(const S* const x[3], std::size_t n) {
+      return {{x[0], x[1], x[2]}, index.data(), n, {ax.data(), ay.data(), az.data()}, phi.data()};
+    }
+  };
 
   GravityParams<S> prm_;
   Octree<3, S> tree_;

@@ -45,6 +45,8 @@ std::size_t select_candidates(const std::array<S, D>& xi, S hi, S support, S tol
 
 /// The instruction set the filter runs ("AVX2", "SSE4", "NEON", "EMU128", ...).
 const char* simd_target();
+/// The same set as Highway's target bit (HWY_AVX2, ...; better sets have lower bits).
+std::int64_t simd_target_bit();
 /// Doubles per vector of the filter on that instruction set.
 std::size_t simd_lanes_double();
 /// The instruction sets this binary holds the filter for, best first, and whether this CPU runs
