@@ -2,7 +2,8 @@
 // The self-gravitating set-ups the gravity tests share (test_gravity_physics, test_time_bins_gravity):
 // an open box, the raw Plummer sample as collisionless particles, Evrard's gas sphere (the
 // programs' set-up, src/problems/evrard.hpp), a mixed set of both, Lagrangian radii, and the
-// gravity sources of a point set softened alike (test_gravity_tree, test_gravity_local too).
+// gravity sources of a point set softened alike and two clustered spheres (test_gravity_tree,
+// test_gravity_local, test_gravity_simd too).
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -68,6 +69,29 @@ std::pair<typename Scene::Particles, Collisionless<double>> evrard_in_plummer() 
   stars.v *= std::sqrt((3 * std::numbers::pi / 16) / 0.3);
   for (auto& m : stars.m) m = 0.5 / 600;
   return {evrard_gas<Scene>(400), stars};
+}
+
+/// Two Plummer spheres (ics::plummer_sphere's samples of seeds seed_a and seed_b): 7000
+/// particles of scale 0.05 at (-1, 0, 0) and 3000 of scale 0.3 at (1, 0.5, 0), each of total mass
+/// 1/2 (a density contrast of about 10^2 at their centres), as the gravity sources of Kernel's
+/// softened law with epsilon = 0.005.
+template <class Kernel>
+GravitySources<double> two_clustered_spheres(std::uint64_t seed_a, std::uint64_t seed_b) {
+  const double a0 = 3 * std::numbers::pi / 16;
+  auto A = ics::plummer_sphere(7000, seed_a), B = ics::plummer_sphere(3000, seed_b);
+  ics::SpherePoints s;
+  s.x.resize(3, 10000);
+  s.v.setZero(3, 10000);
+  s.m.resize(10000);
+  for (Eigen::Index i = 0; i < 7000; ++i) {
+    s.x.col(i) = A.x.col(i) * (0.05 / a0) + Eigen::Vector3d(-1, 0, 0);
+    s.m[std::size_t(i)] = 0.5 / 7000;
+  }
+  for (Eigen::Index i = 0; i < 3000; ++i) {
+    s.x.col(7000 + i) = B.x.col(i) * (0.3 / a0) + Eigen::Vector3d(1, 0.5, 0);
+    s.m[std::size_t(7000 + i)] = 0.5 / 3000;
+  }
+  return equally_softened<Kernel>(s, 0.005);
 }
 
 /// Radii enclosing the fractions f of the (equal-mass) particles, about the centre of mass.

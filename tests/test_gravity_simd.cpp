@@ -9,15 +9,14 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <string>
 #include <vector>
 
 #include "gravity_test_support.hpp"
+#include "simd_test_support.hpp"
 #include "sph/gravity/direct.hpp"
 #include "sph/gravity/group_sums.hpp"
 #include "sph/gravity/tree_gravity.hpp"
-#include "sph/ics/spheres.hpp"
 #include "sph/kernels/cubic_spline.hpp"
 #include "sph/tree/candidate_filter.hpp"
 
@@ -27,35 +26,6 @@ namespace test_gravity_simd {
 namespace {
 
 using Kernel = sph::CubicSpline<3>;
-
-/// 7000 particles of a Plummer sphere of scale 0.05 and 3000 of scale 0.3, half the mass each,
-/// 1 apart; epsilon = 0.005.
-sph::GravitySources<double> clustered() {
-  const double a0 = 3 * std::numbers::pi / 16;
-  auto A = sph::ics::plummer_sphere(7000, 23), B = sph::ics::plummer_sphere(3000, 24);
-  sph::ics::SpherePoints s;
-  s.x.resize(3, 10000);
-  s.v.setZero(3, 10000);
-  s.m.resize(10000);
-  for (Eigen::Index i = 0; i < 7000; ++i) {
-    s.x.col(i) = A.x.col(i) * (0.05 / a0) + Eigen::Vector3d(-1, 0, 0);
-    s.m[std::size_t(i)] = 0.5 / 7000;
-  }
-  for (Eigen::Index i = 0; i < 3000; ++i) {
-    s.x.col(7000 + i) = B.x.col(i) * (0.3 / a0) + Eigen::Vector3d(1, 0.5, 0);
-    s.m[std::size_t(7000 + i)] = 0.5 / 3000;
-  }
-  return sph::test::equally_softened<Kernel>(s, 0.005);
-}
-
-std::vector<std::string> runnable_targets() {
-  sph::detail::SimdTarget t[16];
-  const std::size_t n = sph::detail::simd_targets(t, 16);
-  std::vector<std::string> names;
-  for (std::size_t k = 0; k < n; ++k)
-    if (t[k].runnable) names.emplace_back(t[k].name);
-  return names;
-}
 
 double p99_error(const sph::GravityField<double>& tree, const sph::GravityField<double>& exact) {
   std::vector<double> e(static_cast<std::size_t>(exact.a.cols()));
@@ -68,9 +38,9 @@ double p99_error(const sph::GravityField<double>& tree, const sph::GravityField<
 }  // namespace
 
 TEST_CASE("the gravity sums meet the oracle and agree to rounding on every SIMD target", "[simd]") {
-  const auto src = clustered();
+  const auto src = sph::test::two_clustered_spheres<Kernel>(23, 24);
   const auto exact = sph::direct_gravity<Kernel>(src, 1.0);
-  const auto targets = runnable_targets();
+  const auto targets = sph::test::runnable_simd_targets();
   REQUIRE(!targets.empty());
   const std::string baseline = targets.back();  // the filter's list ends with the baseline
   for (const bool single : {false, true}) {

@@ -38,26 +38,8 @@ sph::GravitySources<double> plummer() { return sources_of(sph::ics::plummer_sphe
 /// Uniform sphere R = M = 1, 10^4 particles, epsilon = 0.01.
 sph::GravitySources<double> uniform() { return sources_of(sph::ics::uniform_sphere(10000, 1.0, 1.0, 12), 0.01); }
 
-/// Two Plummer spheres: 7000 particles of scale 0.05 at (-1, 0, 0) and 3000 of scale 0.3 at
-/// (1, 0.5, 0), each of total mass 1/2 (a density contrast of about 10^2 at their centres),
-/// epsilon = 0.005.
-sph::GravitySources<double> clustered() {
-  const double a0 = 3 * std::numbers::pi / 16;
-  auto A = sph::ics::plummer_sphere(7000, 13), B = sph::ics::plummer_sphere(3000, 14);
-  sph::ics::SpherePoints s;
-  s.x.resize(3, 10000);
-  s.v.setZero(3, 10000);
-  s.m.resize(10000);
-  for (Eigen::Index i = 0; i < 7000; ++i) {
-    s.x.col(i) = A.x.col(i) * (0.05 / a0) + Eigen::Vector3d(-1, 0, 0);
-    s.m[std::size_t(i)] = 0.5 / 7000;
-  }
-  for (Eigen::Index i = 0; i < 3000; ++i) {
-    s.x.col(7000 + i) = B.x.col(i) * (0.3 / a0) + Eigen::Vector3d(1, 0.5, 0);
-    s.m[std::size_t(7000 + i)] = 0.5 / 3000;
-  }
-  return sources_of(s, 0.005);
-}
+/// Two clustered spheres of very different density (gravity_test_support.hpp), epsilon = 0.005.
+sph::GravitySources<double> clustered() { return sph::test::two_clustered_spheres<Kernel>(13, 14); }
 
 struct Errors {
   double p50, p99, max;

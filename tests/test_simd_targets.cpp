@@ -14,6 +14,7 @@
 #include <tuple>
 #include <vector>
 
+#include "simd_test_support.hpp"
 #include "sph/core/particles.hpp"
 #include "sph/tree/brute_force.hpp"
 #include "sph/tree/candidate_filter.hpp"
@@ -78,15 +79,6 @@ Store<D, S> random_set(std::size_t n, S ngb, std::uint64_t seed) {
   return p;
 }
 
-std::vector<std::string> runnable_targets() {
-  sph::detail::SimdTarget t[16];
-  const std::size_t n = sph::detail::simd_targets(t, 16);
-  std::vector<std::string> names;
-  for (std::size_t k = 0; k < n; ++k)
-    if (t[k].runnable) names.emplace_back(t[k].name);
-  return names;
-}
-
 template <int D, class S>
 void same_on_every_target(std::size_t n, bool periodic, std::uint64_t seed) {
   const S support = 2;
@@ -99,7 +91,7 @@ void same_on_every_target(std::size_t n, bool periodic, std::uint64_t seed) {
   tree.build(p, box);  // reorders p into the tree's order
   sph::BruteForce<D, S> bf;
   bf.build(p, box);
-  const std::vector<std::string> targets = runnable_targets();
+  const std::vector<std::string> targets = sph::test::runnable_simd_targets();
   REQUIRE(!targets.empty());
   for (const Query q : {Query::gather, Query::symmetric}) {
     INFO("D = " << D << ", " << (sizeof(S) == 8 ? "double" : "float") << ", n = " << n << ", periodic " << periodic
@@ -132,7 +124,7 @@ void same_on_every_target(std::size_t n, bool periodic, std::uint64_t seed) {
 }  // namespace
 
 TEST_CASE("the neighbour filter gives the oracle's neighbours, with the same bits, on every SIMD target", "[simd]") {
-  const auto targets = runnable_targets();
+  const auto targets = sph::test::runnable_simd_targets();
   std::string list;
   for (const auto& t : targets) list += t + " ";
   INFO("runnable instruction sets: " << list);

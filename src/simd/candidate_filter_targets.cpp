@@ -49,6 +49,7 @@ HWY_AFTER_NAMESPACE();
 #if HWY_ONCE
 #include <cstring>
 
+#include "simd/compiled_targets.hpp"
 #include "sph/tree/candidate_filter.hpp"
 
 namespace sph::detail {
@@ -60,40 +61,9 @@ struct TargetEntry {
   std::size_t (*lanes)();
 };
 
-// The compiled targets, best first (Highway numbers better targets of an architecture lower).
+// The compiled targets, best first.
 #define SPH_ENTRY(T) {HWY_##T, &N_##T::fill_filters, &N_##T::lanes_double},
-const TargetEntry compiled[] = {
-#if HWY_TARGETS & HWY_AVX3_DL
-    SPH_ENTRY(AVX3_DL)
-#endif
-#if HWY_TARGETS & HWY_AVX3
-        SPH_ENTRY(AVX3)
-#endif
-#if HWY_TARGETS & HWY_AVX2
-            SPH_ENTRY(AVX2)
-#endif
-#if HWY_TARGETS & HWY_SSE4
-                SPH_ENTRY(SSE4)
-#endif
-#if HWY_TARGETS & HWY_SSSE3
-                    SPH_ENTRY(SSSE3)
-#endif
-#if HWY_TARGETS & HWY_SVE2
-                        SPH_ENTRY(SVE2)
-#endif
-#if HWY_TARGETS & HWY_SVE
-                            SPH_ENTRY(SVE)
-#endif
-#if HWY_TARGETS & HWY_NEON
-                                SPH_ENTRY(NEON)
-#endif
-#if HWY_TARGETS & HWY_EMU128
-                                    SPH_ENTRY(EMU128)
-#endif
-#if HWY_TARGETS & HWY_SCALAR
-                                        SPH_ENTRY(SCALAR)
-#endif
-};
+const TargetEntry compiled[] = {SPH_COMPILED_TARGETS(SPH_ENTRY)};
 #undef SPH_ENTRY
 
 struct Chosen {

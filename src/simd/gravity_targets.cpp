@@ -60,6 +60,7 @@ HWY_AFTER_NAMESPACE();
 
 #include <hwy/targets.h>
 
+#include "simd/compiled_targets.hpp"
 #include "sph/tree/candidate_filter.hpp"
 
 namespace sph::detail {
@@ -76,7 +77,7 @@ struct GravityEntry {
   Near near_cubic, near_wendland_c2, near_wendland_c4;
 };
 
-// The compiled targets, best first (Highway numbers better targets of an architecture lower).
+// The compiled targets, best first.
 #define SPH_ENTRY(T)         \
   {HWY_##T,                  \
    &N_##T::sums_double,      \
@@ -85,38 +86,7 @@ struct GravityEntry {
    &N_##T::near_cubic,       \
    &N_##T::near_wendland_c2, \
    &N_##T::near_wendland_c4},
-const GravityEntry compiled[] = {
-#if HWY_TARGETS & HWY_AVX3_DL
-    SPH_ENTRY(AVX3_DL)
-#endif
-#if HWY_TARGETS & HWY_AVX3
-        SPH_ENTRY(AVX3)
-#endif
-#if HWY_TARGETS & HWY_AVX2
-            SPH_ENTRY(AVX2)
-#endif
-#if HWY_TARGETS & HWY_SSE4
-                SPH_ENTRY(SSE4)
-#endif
-#if HWY_TARGETS & HWY_SSSE3
-                    SPH_ENTRY(SSSE3)
-#endif
-#if HWY_TARGETS & HWY_SVE2
-                        SPH_ENTRY(SVE2)
-#endif
-#if HWY_TARGETS & HWY_SVE
-                            SPH_ENTRY(SVE)
-#endif
-#if HWY_TARGETS & HWY_NEON
-                                SPH_ENTRY(NEON)
-#endif
-#if HWY_TARGETS & HWY_EMU128
-                                    SPH_ENTRY(EMU128)
-#endif
-#if HWY_TARGETS & HWY_SCALAR
-                                        SPH_ENTRY(SCALAR)
-#endif
-};
+const GravityEntry compiled[] = {SPH_COMPILED_TARGETS(SPH_ENTRY)};
 #undef SPH_ENTRY
 constexpr std::size_t n_compiled = sizeof(compiled) / sizeof(compiled[0]);
 
