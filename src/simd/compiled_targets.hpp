@@ -56,7 +56,9 @@
 #define SPH_TARGET_SCALAR_(X)
 #endif
 
-#define SPH_COMPILED_TARGETS(X)                                                                        \
-  SPH_TARGET_AVX3_DL_(X)                                                                               \
-  SPH_TARGET_AVX3_(X) SPH_TARGET_AVX2_(X) SPH_TARGET_SSE4_(X) SPH_TARGET_SSSE3_(X) SPH_TARGET_SVE2_(X) \
-      SPH_TARGET_SVE_(X) SPH_TARGET_NEON_(X) SPH_TARGET_EMU128_(X) SPH_TARGET_SCALAR_(X)
+// clang-format off
+#define SPH_COMPILED_TARGETS(X)                                                              \
+  SPH_TARGET_AVX3_DL_(X) SPH_TARGET_AVX3_(X) SPH_TARGET_AVX2_(X) SPH_TARGET_SSE4_(X)         \
+  SPH_TARGET_SSSE3_(X) SPH_TARGET_SVE2_(X) SPH_TARGET_SVE_(X) SPH_TARGET_NEON_(X)            \
+  SPH_TARGET_EMU128_(X) SPH_TARGET_SCALAR_(X)
+// clang-format on
