@@ -78,13 +78,20 @@ SPH_ALWAYS_INLINE void list_to_local_inline(LocalExpansion<P, S>& L, const NodeL
 
 namespace detail {
 
+/// Whether this build dispatches at run time (SPH_SIMD_DISPATCH: the project's own programs).
 #if defined(SPH_SIMD_DISPATCH)
+inline constexpr bool gravity_dispatch = true;
+#else
+inline constexpr bool gravity_dispatch = false;
+#endif
 /// The expansion order and scalar type src/simd/gravity_targets.cpp compiles per instruction set.
 inline constexpr int dispatched_gravity_order = 5;
 template <int P, class S>
-inline constexpr bool gravity_dispatched = (P == dispatched_gravity_order) && std::is_same_v<S, double>;
+inline constexpr bool gravity_dispatched = gravity_dispatch &&
+                                           (P == dispatched_gravity_order) && std::is_same_v<S, double>;
 
-// Defined in src/simd/gravity_targets.cpp.
+// Defined in src/simd/gravity_targets.cpp, and called only when gravity_dispatch is true; the
+// declarations stand in every build so that the fronts below compile in both.
 void group_sums(const LocalExpansion<dispatched_gravity_order, double>& E, const GravityLists<double, double>& L,
                 const GroupTargets<double>& t, bool quadrupole);
 void group_sums(const LocalExpansion<dispatched_gravity_order, double>& E, const GravityLists<double, float>& L,
@@ -96,12 +103,8 @@ void near_sums(const NearParticles<double>& L, const GroupTargets<double>& t, co
                std::type_identity<SoftenedGravity<WendlandC2<3, double>>>);
 void near_sums(const NearParticles<double>& L, const GroupTargets<double>& t, const double* h,
                std::type_identity<SoftenedGravity<WendlandC4<3, double>>>);
-/// The instruction set the gravity sums run now ("AVX2", "AVX3", ...).
+/// The instruction set the gravity sums run now ("AVX2", "AVX3", ...; dispatching builds only).
 const char* gravity_simd_target();
-#else
-template <int P, class S>
-inline constexpr bool gravity_dispatched = false;
-#endif
 
 }  // namespace detail
 
@@ -116,7 +119,7 @@ void group_sums(const LocalExpansion<P, S>& E, const GravityLists<S, F>& L, cons
 /// Add the near particles' softening correction of law Law to the targets' sums.
 template <class Law, class S>
 void near_sums(const NearParticles<S>& L, const GroupTargets<S>& t, const S* h) {
-  if constexpr (requires { detail::near_sums(L, t, h, std::type_identity<Law>{}); })
+  if constexpr (detail::gravity_dispatch && requires { detail::near_sums(L, t, h, std::type_identity<Law>{}); })
     detail::near_sums(L, t, h, std::type_identity<Law>{});
   else near_sums_inline<Law>(L, t, h);
 }
