@@ -31,8 +31,8 @@
 // of the walk, single: --single sums cells and far particles in float; --local-ratio 0
 // evaluates every accepted node at every target) and local_per_particle (nodes and particles
 // gathered into local expansions, once per expansion), gravity_simd (the instruction set of the
-// group sums, gravity/group_sums.hpp; --simd NAME caps it at the neighbour filter's NAME). Run it alone on the machine:
-// the timings mean nothing on shared cores.
+// group sums, gravity/group_sums.hpp; --simd NAME caps it at the neighbour filter's NAME). Run
+// it alone on the machine: the timings mean nothing on shared cores.
 #include <algorithm>
 #include <chrono>
 #include <cmath>

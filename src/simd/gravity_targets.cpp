@@ -25,18 +25,11 @@ namespace HWY_NAMESPACE {
 using Expansion = LocalExpansion<dispatched_gravity_order, double>;
 constexpr int P = dispatched_gravity_order;
 
+/// F: the far field's type (double, or float with GravityParams::single_precision_far_field).
 template <class F>
 void sums(const Expansion& E, const GravityLists<double, F>& L, const GroupTargets<double>& t, bool quadrupole) {
   if (quadrupole) group_sums_inline<P, true>(E, L, t);
   else group_sums_inline<P, false>(E, L, t);
-}
-inline void sums_double(const Expansion& E, const GravityLists<double, double>& L, const GroupTargets<double>& t,
-                        bool quadrupole) {
-  sums(E, L, t, quadrupole);
-}
-inline void sums_float(const Expansion& E, const GravityLists<double, float>& L, const GroupTargets<double>& t,
-                       bool quadrupole) {
-  sums(E, L, t, quadrupole);
 }
 inline void to_local(Expansion& E, const NodeList<double>& list, bool quadrupole) {
   if (quadrupole) list_to_local_inline<P, true>(E, list);
@@ -80,8 +73,8 @@ struct GravityEntry {
 // The compiled targets, best first.
 #define SPH_ENTRY(T)         \
   {HWY_##T,                  \
-   &N_##T::sums_double,      \
-   &N_##T::sums_float,       \
+   &N_##T::sums<double>,     \
+   &N_##T::sums<float>,      \
    &N_##T::to_local,         \
    &N_##T::near_cubic,       \
    &N_##T::near_wendland_c2, \

@@ -285,6 +285,8 @@ class TreeGravity {
   /// A larger ratio is faster at the same alpha, but its truncation error then sets a floor
   /// that theta or alpha no longer lower; orders 4, 6 and 7 cost more at equal error.
   static constexpr int local_order = 5;
+  static_assert(local_order == detail::dispatched_gravity_order,
+                "src/simd/gravity_targets.cpp compiles the group sums for the walk's expansion order");
   /// Levels the walk keeps below an outer node: more than the octree's depth (its keys hold
   /// 21 levels in 3-D, tree/octree.hpp).
   static constexpr std::size_t max_depth = 64;
