@@ -87,6 +87,10 @@ struct NearParticles {
   const S *x, *y, *z, *m, *h;
   const std::uint32_t* index;
   std::size_t n;
+  // scratch of n entries each for near_correction: which particles are within reach of one
+  // target, and their indices
+  std::uint8_t* in_reach;
+  std::uint32_t* reach;
 };
 
 /// The lists of one group in scalar type S, with the cells and far particles in the far-field
@@ -100,6 +104,8 @@ struct GravityLists {
   // near particles: position, mass, h and index in the tree's order
   std::vector<S> nx, ny, nz, nm, nh;
   std::vector<std::uint32_t> ni;
+  std::vector<std::uint8_t> in_reach;  // near_correction's scratch, as long as the near list
+  std::vector<std::uint32_t> reach;
 
   void clear() {
     cells.clear();
@@ -109,8 +115,8 @@ struct GravityLists {
     ni.clear();
   }
   std::size_t particles() const { return fm.size() + nm.size(); }
-  NearParticles<S> near() const {
-    return {nx.data(), ny.data(), nz.data(), nm.data(), nh.data(), ni.data(), nm.size()};
+  NearParticles<S> near() {
+    return {nx.data(), ny.data(), nz.data(), nm.data(), nh.data(), ni.data(), nm.size(), in_reach.data(), reach.data()};
   }
 
   /// Far particle j of the tree's order (x[d] the coordinates, m the masses), o the group centre.
@@ -128,6 +134,10 @@ struct GravityLists {
     nm.insert(nm.end(), m + j0, m + j1);
     nh.insert(nh.end(), h + j0, h + j1);
     for (std::uint32_t j = j0; j < j1; ++j) ni.push_back(j);
+    if (reach.size() < ni.size()) {
+      reach.resize(std::max(ni.size(), 2 * reach.size()));
+      in_reach.resize(reach.size());
+    }
   }
 };
 
@@ -196,32 +206,49 @@ SPH_ALWAYS_INLINE void newtonian_field(std::size_t n, const T* x, const T* y, co
 
 /// The softened law's correction over the near particles for target i (tree index i, position
 /// xi, softening h_i with hinv = 1/h_i): pairs closer than support max(h_i, h_j) exchange the
-/// Newtonian law (added by newtonian_field) for the softened one. A branch skips the pairs
-/// beyond reach: computing every pair and masking them out vectorises, but is slower even with
-/// 8 doubles per vector (bench/README.md, "Self-gravity").
+/// Newtonian law (added by newtonian_field) for the softened one. Most near particles lie beyond
+/// reach, so the loop runs in three passes that each vectorise or have no branch: the reach test
+/// of every particle, the indices of those in reach (compacted), and the two laws over them
+/// (bench/README.md, "Self-gravity" and "The near correction in three passes").
 template <class Law, class S>
 SPH_ALWAYS_INLINE void near_correction(const NearParticles<S>& L, std::uint32_t i, S xi, S yi, S zi, S hi, S hinv,
                                        S a[3], S& phi) {
   const S support = Law::support;
   const S *x = L.x, *y = L.y, *z = L.z, *m = L.m, *h = L.h;
   const std::uint32_t* index = L.index;
-  S ax = 0, ay = 0, az = 0, ph = 0;
+  std::uint8_t* in = L.in_reach;
+  std::uint32_t* reach = L.reach;
+#pragma omp simd
   for (std::size_t j = 0; j < L.n; ++j) {
     const S dx = xi - x[j], dy = yi - y[j], dz = zi - z[j];
     const S r2 = dx * dx + dy * dy + dz * dz;
     const S hm = support * std::max(hi, h[j]);
-    if (!(r2 < hm * hm) || index[j] == i) continue;
+    in[j] = (r2 < hm * hm) & (index[j] != i);
+  }
+  std::size_t nr = 0;
+  for (std::size_t j = 0; j < L.n; ++j) {
+    reach[nr] = static_cast<std::uint32_t>(j);
+    nr += in[j];
+  }
+  using Shape = typename Law::Shape;
+  S ax = 0, ay = 0, az = 0, ph = 0;
+#pragma omp simd reduction(+ : ax, ay, az, ph)
+  for (std::size_t k = 0; k < nr; ++k) {
+    const std::uint32_t j = reach[k];
+    const S dx = xi - x[j], dy = yi - y[j], dz = zi - z[j];
+    const S r2 = dx * dx + dy * dy + dz * dz;
     const S r = std::sqrt(r2);
+    const S hjinv = S(1) / h[j];
     S pi, fi, pj, fj;
-    Law::pair(r2, r, hinv, pi, fi);
-    Law::pair(r2, r, S(1) / h[j], pj, fj);
+    Shape::eval(r * hinv, pi, fi);
+    Shape::eval(r * hjinv, pj, fj);
     const S mj = m[j], w = S(0.5) * mj;
     const S ri = r > S(0) ? S(1) / r : S(0);
-    const S df = w * (fi + fj) - mj * ri * ri * ri;  // softened minus Newtonian
+    const S df = (w * (fi * hinv * hinv + fj * hjinv * hjinv) - mj * ri * ri) * ri;  // softened minus Newtonian
     ax -= df * dx;
     ay -= df * dy;
     az -= df * dz;
-    ph += w * (pi + pj) + mj * ri;
+    ph += w * (pi * hinv + pj * hjinv) + mj * ri;
   }
   a[0] += ax;
   a[1] += ay;
