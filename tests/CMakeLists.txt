@@ -14,8 +14,8 @@ find_package(Catch2 2 REQUIRED)
 include(Catch)
 
 # The tests time nothing: -Og compiles them much faster than -O3 (codegen of the engine
-# templates dominates) and in about 30 % less CPU time than -O1, and the suite runs about a
-# tenth slower than at -O1 (bench/README.md, "Build time, fourteenth session"). The programs
+# templates dominates), and faster than -O1, and runs the physics cases fast enough
+# (bench/README.md, "Build time, fourteenth session", has both figures). The programs
 # (src/apps) and the benches keep the build type's flags.
 set(SPH_TEST_OPT_FLAGS "$<$<CONFIG:Release,RelWithDebInfo,MinSizeRel>:-Og>" CACHE STRING
     "Optimisation flags appended for the test executables (empty: the build type's)")
