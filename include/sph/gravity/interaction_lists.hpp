@@ -104,7 +104,7 @@ struct GravityLists {
   // near particles: position, mass, h and index in the tree's order
   std::vector<S> nx, ny, nz, nm, nh;
   std::vector<std::uint32_t> ni;
-  std::vector<std::uint8_t> in_reach;  // near_correction's scratch, as long as the near list
+  std::vector<std::uint8_t> in_reach;  // near_correction's scratch (near())
   std::vector<std::uint32_t> reach;
 
   void clear() {
@@ -115,7 +115,13 @@ struct GravityLists {
     ni.clear();
   }
   std::size_t particles() const { return fm.size() + nm.size(); }
+  /// The near particles' view, with near_correction's scratch at least as long as the list (it
+  /// only grows, so a reused list allocates nothing once it has grown).
   NearParticles<S> near() {
+    if (reach.size() < nm.size()) {
+      in_reach.resize(nm.size());
+      reach.resize(nm.size());
+    }
     return {nx.data(), ny.data(), nz.data(), nm.data(), nh.data(), ni.data(), nm.size(), in_reach.data(), reach.data()};
   }
 
@@ -134,10 +140,6 @@ struct GravityLists {
     nm.insert(nm.end(), m + j0, m + j1);
     nh.insert(nh.end(), h + j0, h + j1);
     for (std::uint32_t j = j0; j < j1; ++j) ni.push_back(j);
-    if (reach.size() < ni.size()) {
-      reach.resize(std::max(ni.size(), 2 * reach.size()));
-      in_reach.resize(reach.size());
-    }
   }
 };
 
